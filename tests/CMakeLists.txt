@@ -1,0 +1,24 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# One shared Catch2 main, compiled once.
+add_library(gouge_catch_main OBJECT main.cpp)
+target_link_libraries(gouge_catch_main PUBLIC Catch2::Catch2)
+
+# gouge_add_test(NAME SOURCES... LIBS...): a Catch2 test program whose cases CTest discovers.
+# Tests run with the test data folder as GOUGE_TEST_DATA and the shared data at GOUGE_SHARED_DATA.
+function(gouge_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:gouge_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 gouge_warnings ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GOUGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+endfunction()
+
+foreach(module IN ITEMS geometry sample contact neighbor integrate boundary sim io stats programs)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
+    add_subdirectory(${module})
+  endif()
+endforeach()
