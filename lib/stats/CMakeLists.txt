@@ -1,1 +1,4 @@
-target_sources(gouge_stats PRIVATE version.cpp)
+# gouge::stats sources. stats-powerlaw: input, random, avalanches, binning, power laws.
+target_sources(gouge_stats PRIVATE table.cpp)
+
+# ---- stats-seismic sources below this line (target_sources(gouge_stats PRIVATE ...)) ----

@@ -1,0 +1,5 @@
+# gouge::stats tests. Block 1: stats-powerlaw (input, random, avalanches, binning, power laws,
+# gouge-stats powerlaw). Block 2 (below): stats-seismic.
+gouge_add_test(stats_table SOURCES test_table.cpp LIBS gouge::stats)
+
+# ---- stats-seismic tests below this line ----
