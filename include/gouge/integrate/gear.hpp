@@ -1,0 +1,114 @@
+#pragma once
+/// @file
+/// Fifth-order Gear predictor-corrector (six scaled derivatives per degree of freedom).
+
+#include <gouge/integrate/integrator.hpp>
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+namespace gouge {
+
+/// Gear's predictor-corrector of order 5 for second-order equations, on scaled derivatives
+/// r_k = Δt^k/k! d^k r/dt^k, k = 0..5, stored as six arrays (structure of arrays).
+///
+/// Predict with the Pascal triangle; with the acceleration a at the predicted state, correct
+/// with Δ = (Δt²/2) a − r_2 and r_k += c_k Δ, c = (c0, 251/360, 1, 11/18, 1/6, 1/60).
+/// The velocity reported is r_1/Δt: the predicted velocity between predict() and correct(), the
+/// corrected one after.
+class Gear5 {
+ public:
+  static constexpr std::string_view name = "gear5";
+  /// With c0 = 3/16 the scheme amplifies an oscillation when ωΔt > 0.31, i.e. below 10 steps
+  /// per contact duration π/ω (20 per period); tests/integrate checks this against the
+  /// amplification matrix.
+  static constexpr double min_steps_per_contact = 10.0;
+
+  /// n degrees of freedom, all at rest at 0; time step dt > 0; options.gear_c0 the corrector c0.
+  Gear5(std::size_t n, double dt, const IntegratorOptions& options = {})
+      : dt_(dt), inv_dt_(1.0 / dt) {
+    if (!(dt > 0.0)) throw std::invalid_argument("Gear5: time step must be positive");
+    if (!(options.gear_c0 > 0.0 && options.gear_c0 < 1.0))
+      throw std::invalid_argument("Gear5: gear_c0 must lie in (0, 1), typically 3/16 or 3/20");
+    c_ = {options.gear_c0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
+    for (auto& r : r_) r.assign(n, 0.0);
+  }
+
+  [[nodiscard]] std::size_t size() const noexcept { return r_[0].size(); }
+  [[nodiscard]] double dt() const noexcept { return dt_; }
+  /// The corrector coefficients c_0..c_5.
+  [[nodiscard]] const std::array<double, 6>& coefficients() const noexcept { return c_; }
+
+  /// Taylor prediction of all six derivatives to t + Δt.
+  void predict() noexcept {
+    const std::size_t n = size();
+    double* r0 = r_[0].data();
+    double* r1 = r_[1].data();
+    double* r2 = r_[2].data();
+    double* r3 = r_[3].data();
+    double* r4 = r_[4].data();
+    const double* r5 = r_[5].data();
+    for (std::size_t k = 0; k < n; ++k) {
+      r0[k] += r1[k] + r2[k] + r3[k] + r4[k] + r5[k];
+      r1[k] += 2.0 * r2[k] + 3.0 * r3[k] + 4.0 * r4[k] + 5.0 * r5[k];
+      r2[k] += 3.0 * r3[k] + 6.0 * r4[k] + 10.0 * r5[k];
+      r3[k] += 4.0 * r4[k] + 10.0 * r5[k];
+      r4[k] += 5.0 * r5[k];
+    }
+  }
+
+  /// Corrects every DOF with its acceleration at the predicted state (acc.size() == size()).
+  void correct(std::span<const double> acc) noexcept {
+    const std::size_t n = size();
+    const double h2 = 0.5 * dt_ * dt_;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double delta = h2 * acc[k] - r_[2][k];
+      for (std::size_t d = 0; d < 6; ++d) r_[d][k] += c_[d] * delta;
+    }
+  }
+
+  /// Imposes position x and velocity v on DOF k (higher derivatives set to zero): a driven DOF.
+  void set(std::size_t k, double x, double v) noexcept {
+    r_[0][k] = x;
+    r_[1][k] = v * dt_;
+    for (std::size_t d = 2; d < 6; ++d) r_[d][k] = 0.0;
+  }
+
+  /// Sets all six time derivatives d^k r/dt^k (unscaled) of DOF k.
+  void set_derivatives(std::size_t k, const std::array<double, 6>& derivatives) noexcept {
+    double scale = 1.0;
+    for (std::size_t d = 0; d < 6; ++d) {
+      r_[d][k] = derivatives[d] * scale;
+      scale *= dt_ / static_cast<double>(d + 1);
+    }
+  }
+
+  [[nodiscard]] double position(std::size_t k) const noexcept { return r_[0][k]; }
+  [[nodiscard]] double velocity(std::size_t k) const noexcept { return r_[1][k] * inv_dt_; }
+  [[nodiscard]] std::span<const double> positions() const noexcept { return r_[0]; }
+
+  /// Shifts the position of DOF k by dx (e.g. re-wrapping a periodic coordinate).
+  void shift(std::size_t k, double dx) noexcept { r_[0][k] += dx; }
+
+  /// Visits the whole state for checkpoints: ar(name, std::vector<double>&).
+  template <class Archive>
+  void serialize(Archive& ar) {
+    static constexpr std::array<const char*, 6> names = {"gear.r0", "gear.r1", "gear.r2",
+                                                         "gear.r3", "gear.r4", "gear.r5"};
+    for (std::size_t d = 0; d < 6; ++d) ar(names[d], r_[d]);
+  }
+
+ private:
+  double dt_;
+  double inv_dt_;
+  std::array<double, 6> c_{};
+  std::array<std::vector<double>, 6> r_;
+};
+
+static_assert(Integrator<Gear5>);
+
+}  // namespace gouge

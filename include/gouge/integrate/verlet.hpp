@@ -1,0 +1,95 @@
+#pragma once
+/// @file
+/// Velocity Verlet with a first-order velocity predictor for velocity-dependent forces.
+
+#include <gouge/integrate/integrator.hpp>
+
+#include <cstddef>
+#include <span>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+namespace gouge {
+
+/// Velocity Verlet (kick-drift-kick), symplectic and time-reversible for position-dependent
+/// forces: neutral (no numerical damping or growth) for an oscillator up to ωΔt = 2.
+///
+/// predict(): x ← x + vΔt + ½aΔt², v½ = v + ½aΔt; forces are evaluated with the velocity
+/// estimate v* = v + aΔt (error O(Δt²) for the damping force).
+/// correct(a′): v ← v½ + ½a′Δt, a ← a′.
+class VelocityVerlet {
+ public:
+  static constexpr std::string_view name = "verlet";
+  /// Stable to ωΔt = 2 (1.57 steps per contact duration); the guard asks for a margin of 2.5.
+  static constexpr double min_steps_per_contact = 4.0;
+
+  /// n degrees of freedom at rest at 0, time step dt > 0 (options unused).
+  VelocityVerlet(std::size_t n, double dt, const IntegratorOptions& /*options*/ = {}) : dt_(dt) {
+    if (!(dt > 0.0)) throw std::invalid_argument("VelocityVerlet: time step must be positive");
+    x_.assign(n, 0.0);
+    v_.assign(n, 0.0);
+    a_.assign(n, 0.0);
+    vp_.assign(n, 0.0);
+  }
+
+  [[nodiscard]] std::size_t size() const noexcept { return x_.size(); }
+  [[nodiscard]] double dt() const noexcept { return dt_; }
+
+  /// Drift to t + Δt and half kick; velocity() then reports the predictor v + aΔt.
+  void predict() noexcept {
+    const std::size_t n = size();
+    const double h = dt_;
+    for (std::size_t k = 0; k < n; ++k) {
+      x_[k] += h * (v_[k] + 0.5 * h * a_[k]);
+      v_[k] += 0.5 * h * a_[k];
+      vp_[k] = v_[k] + 0.5 * h * a_[k];
+    }
+  }
+
+  /// Second half kick with the new accelerations.
+  void correct(std::span<const double> acc) noexcept {
+    const std::size_t n = size();
+    const double hh = 0.5 * dt_;
+    for (std::size_t k = 0; k < n; ++k) {
+      v_[k] += hh * acc[k];
+      a_[k] = acc[k];
+      vp_[k] = v_[k];
+    }
+  }
+
+  /// Imposes position x and velocity v (zero acceleration) on DOF k.
+  void set(std::size_t k, double x, double v) noexcept {
+    x_[k] = x;
+    v_[k] = v;
+    vp_[k] = v;
+    a_[k] = 0.0;
+  }
+
+  /// Sets the acceleration remembered from the last step (initial forces).
+  void set_acceleration(std::size_t k, double a) noexcept { a_[k] = a; }
+
+  [[nodiscard]] double position(std::size_t k) const noexcept { return x_[k]; }
+  [[nodiscard]] double velocity(std::size_t k) const noexcept { return vp_[k]; }
+  [[nodiscard]] std::span<const double> positions() const noexcept { return x_; }
+
+  /// Shifts the position of DOF k by dx.
+  void shift(std::size_t k, double dx) noexcept { x_[k] += dx; }
+
+  /// Visits the whole state for checkpoints.
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar("verlet.x", x_);
+    ar("verlet.v", v_);
+    ar("verlet.a", a_);
+    ar("verlet.vp", vp_);
+  }
+
+ private:
+  double dt_;
+  std::vector<double> x_, v_, a_, vp_;
+};
+
+static_assert(Integrator<VelocityVerlet>);
+
+}  // namespace gouge
