@@ -1,0 +1,95 @@
+#pragma once
+/// @file
+/// Broad phase: a cell grid that builds a Verlet list of candidate pairs with a skin, periodic in
+/// x (minimum image), and the rule that says when to rebuild it.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace gouge {
+
+/// A candidate pair of particles, i < j.
+struct NeighborPair {
+  std::uint32_t i;  ///< first particle (smaller index)
+  std::uint32_t j;  ///< second particle
+  friend bool operator==(const NeighborPair&, const NeighborPair&) = default;
+  /// Lexicographic (i, j) order: the order of every list this module makes.
+  friend bool operator<(const NeighborPair& a, const NeighborPair& b) noexcept {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  }
+};
+
+/// Positions, orientations and bounding radii of the particles, structure of arrays.
+struct NeighborInput {
+  std::span<const double> x;       ///< centre x (m), unwrapped (any real value)
+  std::span<const double> y;       ///< centre y (m)
+  std::span<const double> theta;   ///< orientation (rad)
+  std::span<const double> radius;  ///< bounding radius about the centre (m)
+  /// Exclusion groups: particles of the same non-zero group are never paired (a wall layer).
+  std::span<const std::uint8_t> group;
+};
+
+/// Verlet list over a cell grid, periodic in x with period `width`.
+///
+/// Pairs whose bounding circles come closer than the skin are listed. The list stays complete
+/// while every particle's vertices moved less than skin/2 since the build (vertex displacement
+/// bound |Δx| + r|Δθ|); needs_rebuild() checks that. Building costs O(N) plus a sort of each
+/// particle's few neighbours; buffers are kept, so a steady state allocates nothing.
+class VerletList {
+ public:
+  /// Period in x (m) and skin (m). Throws std::invalid_argument if either is not positive.
+  VerletList(double width, double skin);
+
+  /// Rebuilds the list from the current configuration and remembers it as the reference.
+  /// Throws std::invalid_argument if the period is shorter than twice the largest interaction
+  /// range (2 r_max + skin), where minimum image would miss pairs.
+  void build(const NeighborInput& in);
+
+  /// True when some particle's vertices may have moved more than skin/2 since the last build
+  /// (or when nothing was built yet or the particle count changed).
+  [[nodiscard]] bool needs_rebuild(const NeighborInput& in) const noexcept;
+
+  /// The candidate pairs, sorted by (i, j).
+  [[nodiscard]] std::span<const NeighborPair> pairs() const noexcept { return pairs_; }
+  /// Number of builds so far.
+  [[nodiscard]] std::uint64_t builds() const noexcept { return builds_; }
+  [[nodiscard]] double skin() const noexcept { return skin_; }
+  [[nodiscard]] double width() const noexcept { return width_; }
+
+  /// Visits the state (reference configuration, pair list, build count) for checkpoints.
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar("neighbor.x_ref", x_ref_);
+    ar("neighbor.y_ref", y_ref_);
+    ar("neighbor.theta_ref", theta_ref_);
+    ar("neighbor.pairs", pairs_);
+    ar("neighbor.builds", builds_);
+  }
+
+ private:
+  double width_;
+  double skin_;
+  std::uint64_t builds_ = 0;
+  std::vector<double> x_ref_, y_ref_, theta_ref_;
+  std::vector<NeighborPair> pairs_;
+  // grid buffers, reused
+  std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_;
+};
+
+/// Carries per-pair data across a rebuild: for every pair of `now` that was also in `before`,
+/// copies its datum; other pairs get `fresh`. Both lists sorted by (i, j); linear time.
+template <class T>
+void carry_over(std::span<const NeighborPair> before, std::span<const T> data_before,
+                std::span<const NeighborPair> now, std::vector<T>& data_now, const T& fresh) {
+  data_now.resize(now.size());
+  std::size_t a = 0;
+  for (std::size_t b = 0; b < now.size(); ++b) {
+    while (a < before.size() && before[a] < now[b]) ++a;
+    data_now[b] = (a < before.size() && before[a] == now[b]) ? data_before[a] : fresh;
+  }
+}
+
+}  // namespace gouge
