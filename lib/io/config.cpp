@@ -1,0 +1,571 @@
+// Experiment configuration: a schema of typed keys drives parsing, overrides, output and checks.
+#include <gouge/io/config.hpp>
+
+#include <fmt/format.h>
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <variant>
+
+namespace gouge::io {
+
+ConfigError::ConfigError(std::string source, std::string key, std::uint32_t line,
+                         const std::string& message)
+    : std::runtime_error(fmt::format("{}{}: {}{}", source, line ? fmt::format(":{}", line) : "",
+                                     key.empty() ? "" : key + ": ", message)),
+      source_(std::move(source)),
+      key_(std::move(key)),
+      line_(line) {}
+
+namespace {
+
+/// A value as read from TOML or from the command line, before the schema types it.
+using Value = std::variant<std::int64_t, double, std::string>;
+
+/// A range or type problem of one field; parse/override attach source, key and line.
+struct FieldError {
+    std::string message;
+};
+
+std::string format_number(double x) {
+    std::string s = fmt::format("{}", x);
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a TOML float
+    return s;
+}
+
+std::string quote(std::string_view s) { return fmt::format("\"{}\"", s); }
+
+double as_number(const Value& v) {
+    if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+    if (const auto* d = std::get_if<double>(&v)) {
+        if (!std::isfinite(*d)) throw FieldError{"expected a finite number"};
+        return *d;
+    }
+    throw FieldError{fmt::format("expected a number, got the string {}", quote(std::get<std::string>(v)))};
+}
+
+std::int64_t as_integer(const Value& v) {
+    if (const auto* i = std::get_if<std::int64_t>(&v)) return *i;
+    if (const auto* d = std::get_if<double>(&v)) throw FieldError{fmt::format("expected an integer, got {}", *d)};
+    throw FieldError{fmt::format("expected an integer, got the string {}", quote(std::get<std::string>(v)))};
+}
+
+const std::string& as_string(const Value& v) {
+    if (const auto* s = std::get_if<std::string>(&v)) return *s;
+    throw FieldError{"expected a string"};
+}
+
+/// Range rule of a numeric field: lower bound (open or closed) and optional upper bound.
+struct Range {
+    double lo = -std::numeric_limits<double>::infinity();
+    bool lo_open = false;
+    double hi = std::numeric_limits<double>::infinity();
+    bool hi_open = false;
+
+    void check(double x) const {
+        const bool ok = (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+        if (ok) return;
+        std::string lo_text = std::isinf(lo) ? "" : fmt::format("{} {}", lo_open ? ">" : "≥", lo);
+        std::string hi_text = std::isinf(hi) ? "" : fmt::format("{} {}", hi_open ? "<" : "≤", hi);
+        throw FieldError{fmt::format("expected a value {}{}{}, got {}", lo_text,
+                                     lo_text.empty() || hi_text.empty() ? "" : " and ", hi_text, x)};
+    }
+};
+constexpr Range positive{0.0, true};
+constexpr Range non_negative{0.0, false};
+
+/// How a value is written in the TOML text.
+enum class Kind { integer, number, choice, orientation };
+
+struct Field {
+    std::string_view name;
+    std::string_view unit;
+    std::string_view meaning;
+    Kind kind;
+    std::function<void(ExperimentConfig&, const Value&)> set;
+    std::function<std::string(const ExperimentConfig&)> get;  ///< TOML (and JSON) literal
+};
+
+template <class Access>
+Field number(std::string_view name, std::string_view unit, std::string_view meaning, Range range,
+             Access access) {
+    return {name, unit, meaning, Kind::number,
+            [=](ExperimentConfig& c, const Value& v) {
+                const double x = as_number(v);
+                range.check(x);
+                access(c) = x;
+            },
+            [=](const ExperimentConfig& c) { return format_number(access(const_cast<ExperimentConfig&>(c))); }};
+}
+
+template <class Access>
+Field integer(std::string_view name, std::string_view unit, std::string_view meaning, std::int64_t lo,
+              std::int64_t hi, Access access) {
+    using T = std::remove_reference_t<decltype(access(std::declval<ExperimentConfig&>()))>;
+    return {name, unit, meaning, Kind::integer,
+            [=](ExperimentConfig& c, const Value& v) {
+                const std::int64_t x = as_integer(v);
+                if (x < lo || x > hi) {
+                    throw FieldError{hi == std::numeric_limits<std::int64_t>::max()
+                                         ? fmt::format("expected an integer ≥ {}, got {}", lo, x)
+                                         : fmt::format("expected an integer from {} to {}, got {}", lo, hi, x)};
+                }
+                access(c) = static_cast<T>(x);
+            },
+            [=](const ExperimentConfig& c) { return fmt::format("{}", access(const_cast<ExperimentConfig&>(c))); }};
+}
+
+template <class E, std::size_t N>
+using Names = std::array<std::pair<std::string_view, E>, N>;
+
+template <class E, std::size_t N, class Access>
+Field choice(std::string_view name, std::string_view meaning, Names<E, N> names, Access access) {
+    return {name, "-", meaning, Kind::choice,
+            [=](ExperimentConfig& c, const Value& v) {
+                const std::string& s = as_string(v);
+                for (const auto& [text, e] : names) {
+                    if (s == text) {
+                        access(c) = e;
+                        return;
+                    }
+                }
+                std::string list;
+                for (const auto& [text, e] : names) list += (list.empty() ? "" : ", ") + quote(text);
+                throw FieldError{fmt::format("expected one of {}, got {}", list, quote(s))};
+            },
+            [=](const ExperimentConfig& c) {
+                for (const auto& [text, e] : names) {
+                    if (e == access(const_cast<ExperimentConfig&>(c))) return quote(text);
+                }
+                return quote("?");
+            }};
+}
+
+constexpr Names<Damping, 3> damping_names{{{"calibrated", Damping::calibrated},
+                                           {"paper-literal", Damping::paper_literal},
+                                           {"explicit", Damping::explicit_value}}};
+
+std::optional<double> preset_restitution(Damping d) {
+    switch (d) {
+        case Damping::calibrated: return calibrated_restitution_n;
+        case Damping::paper_literal: return paper_restitution_n;
+        case Damping::explicit_value: break;
+    }
+    return std::nullopt;
+}
+
+/// A restitution_n given without a preset: label it explicit unless it is the preset's value.
+void mark_explicit(ExperimentConfig& c) {
+    if (auto r = preset_restitution(c.material.damping); r && *r != c.material.restitution_n) {
+        c.material.damping = Damping::explicit_value;
+    }
+}
+
+/// Keeps run.strain consistent with run.steps once both are known.
+void resolve(ExperimentConfig& c) {
+    if (c.run.steps > 0) c.run.strain = static_cast<double>(c.run.steps) * c.run.dt * c.run.shear_rate;
+}
+
+const std::vector<Field>& schema() {
+    constexpr auto max_int = std::numeric_limits<int>::max();
+    constexpr auto max_i64 = std::numeric_limits<std::int64_t>::max();
+    static const std::vector<Field> fields = {
+        integer("sample.nx", "-", "lattice cells across the periodic x direction", 3, 4096,
+                [](ExperimentConfig& c) -> int& { return c.sample.nx; }),
+        integer("sample.ny", "-", "lattice cells up, the bottom and top wall rows included", 3, 4096,
+                [](ExperimentConfig& c) -> int& { return c.sample.ny; }),
+        number("sample.spacing", "m", "lattice spacing l (mean cell area l^2)", positive,
+               [](ExperimentConfig& c) -> double& { return c.sample.spacing; }),
+        number("sample.lambda", "-", "target mean aspect ratio <lambda> of the cells (1 = unstretched)",
+               Range{1.0, false}, [](ExperimentConfig& c) -> double& { return c.sample.lambda; }),
+        Field{"sample.orientation", "deg", "long axes: \"H\" (along x), \"V\" (along y) or an angle from x",
+              Kind::orientation,
+              [](ExperimentConfig& c, const Value& v) {
+                  double angle = 0.0;
+                  if (const auto* s = std::get_if<std::string>(&v)) {
+                      if (*s == "H" || *s == "h") {
+                          angle = 0.0;
+                      } else if (*s == "V" || *s == "v") {
+                          angle = 90.0;
+                      } else {
+                          throw FieldError{fmt::format("expected \"H\", \"V\" or an angle in degrees, got {}", quote(*s))};
+                      }
+                  } else {
+                      angle = as_number(v);
+                  }
+                  Range{-180.0, false, 180.0, false}.check(angle);
+                  c.sample.orientation = angle;
+              },
+              [](const ExperimentConfig& c) {
+                  if (c.sample.orientation == 0.0) return quote("H");
+                  if (c.sample.orientation == 90.0) return quote("V");
+                  return format_number(c.sample.orientation);
+              }},
+        integer("sample.seed", "-", "seed of the lattice jitter (std::mt19937_64)", 0, max_i64,
+                [](ExperimentConfig& c) -> std::uint64_t& { return c.sample.seed; }),
+        number("sample.shrink", "-", "scale of every cell about its centroid (1 = packed start)",
+               Range{0.0, true, 1.0, false}, [](ExperimentConfig& c) -> double& { return c.sample.shrink; }),
+
+        number("material.density", "kg/m^2", "areal density rho", positive,
+               [](ExperimentConfig& c) -> double& { return c.material.density; }),
+        number("material.kn", "N/m", "normal stiffness k_n", positive,
+               [](ExperimentConfig& c) -> double& { return c.material.kn; }),
+        number("material.kt_over_kn", "-", "tangential to normal stiffness k_t/k_n", non_negative,
+               [](ExperimentConfig& c) -> double& { return c.material.kt_over_kn; }),
+        number("material.friction", "-", "Coulomb friction coefficient mu", non_negative,
+               [](ExperimentConfig& c) -> double& { return c.material.friction; }),
+        Field{"material.damping", "-",
+              "damping preset: \"calibrated\" (eps_n = 0.5), \"paper-literal\" (0.9875) or \"explicit\"",
+              Kind::choice,
+              [](ExperimentConfig& c, const Value& v) {
+                  choice("", "", damping_names, [](ExperimentConfig& x) -> Damping& { return x.material.damping; })
+                      .set(c, v);
+                  if (auto r = preset_restitution(c.material.damping)) c.material.restitution_n = *r;
+              },
+              [](const ExperimentConfig& c) {
+                  return choice("", "", damping_names, [](ExperimentConfig& x) -> Damping& { return x.material.damping; })
+                      .get(c);
+              }},
+        Field{"material.restitution_n", "-",
+              "normal restitution coefficient eps_n of a mean pair, (0, 1]; given alone it means "
+              "damping = \"explicit\"",
+              Kind::number,
+              [](ExperimentConfig& c, const Value& v) {
+                  const double x = as_number(v);
+                  Range{0.0, true, 1.0, false}.check(x);
+                  c.material.restitution_n = x;
+              },
+              [](const ExperimentConfig& c) { return format_number(c.material.restitution_n); }},
+        number("material.restitution_t_over_n", "-", "tangential to normal restitution eps_t/eps_n", positive,
+               [](ExperimentConfig& c) -> double& { return c.material.restitution_t_over_n; }),
+
+        number("run.dt", "s", "time step", positive, [](ExperimentConfig& c) -> double& { return c.run.dt; }),
+        number("run.shear_rate", "1/s", "shear rate gamma-dot of the walls", positive,
+               [](ExperimentConfig& c) -> double& { return c.run.shear_rate; }),
+        Field{"run.strain", "-", "total shear strain gamma to run (written derived when run.steps > 0)",
+              Kind::number,
+              [](ExperimentConfig& c, const Value& v) {
+                  const double x = as_number(v);
+                  positive.check(x);
+                  c.run.strain = x;
+                  c.run.steps = 0;
+              },
+              [](const ExperimentConfig& c) { return format_number(c.run.strain); }},
+        integer("run.steps", "-", "total steps; overrides run.strain when > 0", 0, max_i64,
+                [](ExperimentConfig& c) -> std::uint64_t& { return c.run.steps; }),
+        choice("run.integrator", "time integrator: \"gear5\" (Gear predictor-corrector) or \"verlet\"",
+               Names<Integrator, 2>{{{"gear5", Integrator::gear5}, {"verlet", Integrator::verlet}}},
+               [](ExperimentConfig& c) -> Integrator& { return c.run.integrator; }),
+        choice("run.gear_c0", "Gear corrector coefficient c0: \"3/16\" or \"3/20\"",
+               Names<GearC0, 2>{{{"3/16", GearC0::three_sixteenths}, {"3/20", GearC0::three_twentieths}}},
+               [](ExperimentConfig& c) -> GearC0& { return c.run.gear_c0; }),
+        choice("run.wall_mode", "\"symmetric\" (walls at +-v/2) or \"bottom-fixed\" (top at v)",
+               Names<WallMode, 2>{{{"symmetric", WallMode::symmetric}, {"bottom-fixed", WallMode::bottom_fixed}}},
+               [](ExperimentConfig& c) -> WallMode& { return c.run.wall_mode; }),
+
+        integer("output.timeseries_every", "steps", "steps between rows of timeseries.csv", 1, max_i64,
+                [](ExperimentConfig& c) -> std::uint64_t& { return c.output.timeseries_every; }),
+        integer("output.snapshot_every", "steps", "steps between scheduled VTK snapshots (0 = none)", 0, max_i64,
+                [](ExperimentConfig& c) -> std::uint64_t& { return c.output.snapshot_every; }),
+        integer("output.checkpoint_every", "steps", "steps between checkpoints (0 = none)", 0, max_i64,
+                [](ExperimentConfig& c) -> std::uint64_t& { return c.output.checkpoint_every; }),
+        integer("output.snapshots_before_events", "-", "VTK snapshots just before this many largest events", 0,
+                max_i64, [](ExperimentConfig& c) -> std::uint64_t& { return c.output.snapshots_before_events; }),
+        choice("output.vtk_encoding", "VTK XML data: \"binary\" (appended raw) or \"ascii\"",
+               Names<VtkEncoding, 2>{{{"binary", VtkEncoding::binary}, {"ascii", VtkEncoding::ascii}}},
+               [](ExperimentConfig& c) -> VtkEncoding& { return c.output.vtk_encoding; }),
+
+        choice("events.k0_method", "K0 from the measured steady velocity \"profile\" or the \"affine\" one",
+               Names<K0Method, 2>{{{"profile", K0Method::profile}, {"affine", K0Method::affine}}},
+               [](ExperimentConfig& c) -> K0Method& { return c.events.k0_method; }),
+        number("events.threshold_factor", "-", "an avalanche is K > threshold_factor * K0", positive,
+               [](ExperimentConfig& c) -> double& { return c.events.threshold_factor; }),
+        number("events.min_quiet_gap", "s", "runs above threshold separated by less than this merge", non_negative,
+               [](ExperimentConfig& c) -> double& { return c.events.min_quiet_gap; }),
+        number("events.k0_window", "-", "strain over which the velocity profile is averaged for K0", positive,
+               [](ExperimentConfig& c) -> double& { return c.events.k0_window; }),
+        integer("events.profile_bins", "-", "y bins of the velocity profile (0 = one per lattice row)", 0, max_int,
+                [](ExperimentConfig& c) -> int& { return c.events.profile_bins; }),
+    };
+    return fields;
+}
+
+const Field* find_field(std::string_view name) {
+    for (const Field& f : schema()) {
+        if (f.name == name) return &f;
+    }
+    return nullptr;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0U : 1U)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+/// "unknown key; did you mean ...?" with the nearest known key (full name or last part).
+std::string unknown_key_message(std::string_view name) {
+    const std::string_view leaf = name.substr(name.find('.') == std::string_view::npos ? 0 : name.find('.') + 1);
+    const Field* best = nullptr;
+    std::size_t best_d = std::numeric_limits<std::size_t>::max();
+    for (const Field& f : schema()) {
+        const std::string_view f_leaf = f.name.substr(f.name.find('.') + 1);
+        const std::size_t d = std::min(edit_distance(name, f.name), edit_distance(leaf, f_leaf));
+        if (d < best_d) {
+            best_d = d;
+            best = &f;
+        }
+    }
+    if (best && best_d <= std::max<std::size_t>(2, leaf.size() / 3)) {
+        return fmt::format("unknown key; did you mean \"{}\"?", best->name);
+    }
+    return "unknown key (the keys are listed in docs/configuration.md)";
+}
+
+std::string_view toml_type_name(const toml::node& node) {
+    switch (node.type()) {
+        case toml::node_type::table: return "table";
+        case toml::node_type::array: return "array";
+        case toml::node_type::boolean: return "boolean";
+        case toml::node_type::date: return "date";
+        case toml::node_type::time: return "time";
+        case toml::node_type::date_time: return "date-time";
+        default: return "value";
+    }
+}
+
+std::uint32_t line_of(const toml::node& node) { return node.source().begin.line; }
+
+/// Parses the text of `--set` values: integer, number, or a string (optionally quoted).
+Value parse_value_text(std::string_view text, Kind kind) {
+    auto trim = [](std::string_view s) {
+        while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+        while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+        return s;
+    };
+    text = trim(text);
+    if (text.size() >= 2 && (text.front() == '"' || text.front() == '\'') && text.back() == text.front()) {
+        return std::string(text.substr(1, text.size() - 2));
+    }
+    if (kind == Kind::choice) return std::string(text);
+    std::int64_t i = 0;
+    if (auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), i);
+        ec == std::errc{} && p == text.data() + text.size()) {
+        return i;
+    }
+    double d = 0.0;
+    if (auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), d);
+        ec == std::errc{} && p == text.data() + text.size()) {
+        return d;
+    }
+    return std::string(text);
+}
+
+/// Cross-key rules; `line` gives the line of a key when known.
+void validate_impl(const ExperimentConfig& c, std::string_view source,
+                   const std::function<std::uint32_t(std::string_view)>& line) {
+    auto fail = [&](std::string_view key, const std::string& message) {
+        throw ConfigError(std::string(source), std::string(key), line(key), message);
+    };
+    // Every single-key rule again, so that a hand-built struct is checked the same way.
+    for (const Field& f : schema()) {
+        ExperimentConfig copy = c;
+        try {
+            f.set(copy, parse_value_text(f.get(c), f.kind));
+        } catch (const FieldError& e) {
+            fail(f.name, e.message);
+        }
+    }
+    if (auto r = preset_restitution(c.material.damping); r && *r != c.material.restitution_n) {
+        fail("material.restitution_n",
+             fmt::format("{} conflicts with material.damping = {} (eps_n = {}); set material.damping = "
+                         "\"explicit\" or drop one of the two",
+                         c.material.restitution_n, find_field("material.damping")->get(c), *r));
+    }
+    const double eps_t = c.material.restitution_n * c.material.restitution_t_over_n;
+    if (eps_t > 1.0) {
+        fail("material.restitution_t_over_n",
+             fmt::format("eps_t = eps_n * restitution_t_over_n = {} must not exceed 1", eps_t));
+    }
+    // Stability of the time step for the mean pair of cells (the simulation checks exact masses).
+    const double side = c.sample.spacing * c.sample.shrink;
+    const double m_eff = 0.5 * c.material.density * side * side;
+    const double omega = std::sqrt(c.material.kn / m_eff);
+    const double limit = c.run.integrator == Integrator::gear5 ? std::numbers::pi / 10.0 : std::numbers::pi / 4.0;
+    if (omega * c.run.dt > limit) {
+        fail("run.dt", fmt::format("{} s is unstable for k_n = {} N/m and a mean pair of mass {} kg "
+                                   "(contact time {:.4g} s, {:.3g} steps per contact; {} needs at least {}); "
+                                   "use run.dt <= {:.3g} s",
+                                   c.run.dt, c.material.kn, m_eff, std::numbers::pi / omega,
+                                   std::numbers::pi / (omega * c.run.dt),
+                                   c.run.integrator == Integrator::gear5 ? "gear5" : "verlet",
+                                   std::numbers::pi / limit, limit / omega));
+    }
+    if (total_steps(c) == 0) fail("run.strain", "the run has no step: raise run.strain or set run.steps");
+    if (c.events.profile_bins > c.sample.ny) {
+        fail("events.profile_bins", fmt::format("{} bins exceed sample.ny = {} rows", c.events.profile_bins, c.sample.ny));
+    }
+}
+
+}  // namespace
+
+std::uint64_t total_steps(const ExperimentConfig& c) noexcept {
+    if (c.run.steps > 0) return c.run.steps;
+    const double n = std::round(c.run.strain / (c.run.shear_rate * c.run.dt));
+    return n >= 0.0 && n < 9.2e18 ? static_cast<std::uint64_t>(n) : 0;
+}
+
+void validate(const ExperimentConfig& config, std::string_view source_name) {
+    validate_impl(config, source_name, [](std::string_view) { return 0U; });
+}
+
+ExperimentConfig parse_config(std::string_view text, std::string_view source_name) {
+    const std::string source(source_name);
+    toml::table root;
+    try {
+        root = toml::parse(text, source_name);
+    } catch (const toml::parse_error& e) {
+        throw ConfigError(source, "", e.source().begin.line, fmt::format("TOML syntax: {}", e.description()));
+    }
+    ExperimentConfig c;
+    std::map<std::string, std::uint32_t, std::less<>> lines;
+    // Presets first, so that an explicit restitution_n given with them can be checked.
+    std::vector<std::pair<std::string, const toml::node*>> items;
+    for (const auto& [table_key, table_node] : root) {
+        const std::string table_name(table_key.str());
+        const toml::table* table = table_node.as_table();
+        if (!table) {
+            throw ConfigError(source, table_name, line_of(table_node),
+                              fmt::format("{} (keys belong to tables such as [sample])", unknown_key_message(table_name)));
+        }
+        if (std::none_of(schema().begin(), schema().end(),
+                         [&](const Field& f) { return f.name.substr(0, f.name.find('.')) == table_name; })) {
+            throw ConfigError(source, table_name, line_of(table_node),
+                              "unknown table (expected [sample], [material], [run], [output] or [events])");
+        }
+        for (const auto& [key, node] : *table) {
+            items.emplace_back(table_name + "." + std::string(key.str()), &node);
+        }
+    }
+    std::stable_partition(items.begin(), items.end(), [](const auto& item) { return item.first == "material.damping"; });
+    for (const auto& [name, node] : items) {
+        const Field* f = find_field(name);
+        if (!f) throw ConfigError(source, name, line_of(*node), unknown_key_message(name));
+        lines[name] = line_of(*node);
+        Value v;
+        if (auto i = node->value_exact<std::int64_t>()) {
+            v = *i;
+        } else if (auto d = node->value_exact<double>()) {
+            v = *d;
+        } else if (auto s = node->value_exact<std::string>()) {
+            v = *s;
+        } else {
+            throw ConfigError(source, name, line_of(*node),
+                              fmt::format("expected {}, got a TOML {}", f->kind == Kind::integer ? "an integer"
+                                                                        : f->kind == Kind::choice ? "a string"
+                                                                                                  : "a number",
+                                          toml_type_name(*node)));
+        }
+        try {
+            f->set(c, v);
+        } catch (const FieldError& e) {
+            throw ConfigError(source, name, line_of(*node), e.message);
+        }
+        if (name == "material.restitution_n" && !lines.contains("material.damping")) mark_explicit(c);
+    }
+    resolve(c);
+    validate_impl(c, source, [&](std::string_view key) {
+        auto it = lines.find(key);
+        return it == lines.end() ? 0U : it->second;
+    });
+    return c;
+}
+
+ExperimentConfig load_config(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ConfigError(path.string(), "", 0, "cannot open the configuration file for reading");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw ConfigError(path.string(), "", 0, "read error");
+    return parse_config(text.str(), path.string());
+}
+
+void apply_override(ExperimentConfig& config, std::string_view assignment) {
+    const std::string source = "--set";
+    const auto eq = assignment.find('=');
+    if (eq == std::string_view::npos) {
+        throw ConfigError(source, std::string(assignment), 0, "expected table.key=value");
+    }
+    std::string name(assignment.substr(0, eq));
+    std::erase_if(name, [](char ch) { return ch == ' ' || ch == '\t'; });
+    const Field* f = find_field(name);
+    if (!f) throw ConfigError(source, name, 0, unknown_key_message(name));
+    ExperimentConfig updated = config;
+    try {
+        f->set(updated, parse_value_text(assignment.substr(eq + 1), f->kind));
+    } catch (const FieldError& e) {
+        throw ConfigError(source, name, 0, e.message);
+    }
+    if (name == "material.restitution_n") mark_explicit(updated);
+    resolve(updated);
+    validate_impl(updated, source, [](std::string_view) { return 0U; });
+    config = updated;
+}
+
+std::string to_toml(const ExperimentConfig& config) {
+    std::string out = fmt::format("# gouge-shear experiment, fully resolved ({} steps).\n", total_steps(config));
+    std::string_view table;
+    for (const Field& f : schema()) {
+        const std::string_view t = f.name.substr(0, f.name.find('.'));
+        if (t != table) {
+            out += fmt::format("\n[{}]\n", t);
+            table = t;
+        }
+        const std::string value = f.get(config);
+        out += fmt::format("{:<24} = {:<16} # [{}] {}\n", f.name.substr(f.name.find('.') + 1), value, f.unit, f.meaning);
+    }
+    return out;
+}
+
+std::string to_json(const ExperimentConfig& config) {
+    std::string out = "{";
+    std::string_view table;
+    for (const Field& f : schema()) {
+        const std::string_view t = f.name.substr(0, f.name.find('.'));
+        if (t != table) {
+            out += fmt::format("{}\"{}\": {{", table.empty() ? "" : "}, ", t);
+            table = t;
+        } else {
+            out += ", ";
+        }
+        out += fmt::format("\"{}\": {}", f.name.substr(f.name.find('.') + 1), f.get(config));
+    }
+    return out + "}}";
+}
+
+std::vector<KeyInfo> config_keys() {
+    std::vector<KeyInfo> keys;
+    for (const Field& f : schema()) keys.push_back({f.name, f.unit, f.meaning});
+    return keys;
+}
+
+}  // namespace gouge::io
