@@ -2,4 +2,4 @@
 target_sources(gouge_stats PRIVATE table.cpp)
 
 # ---- stats-seismic sources below this line (target_sources(gouge_stats PRIVATE ...)) ----
-target_sources(gouge_stats PRIVATE bvalue.cpp optimize.cpp omori.cpp etas.cpp)
+target_sources(gouge_stats PRIVATE bvalue.cpp optimize.cpp omori.cpp etas.cpp aftershocks.cpp conditional.cpp)
