@@ -1,0 +1,372 @@
+#include <gouge/stats/powerlaw.hpp>
+#include <gouge/stats/random.hpp>
+#include <gouge/stats/special.hpp>
+
+#include "optimize.hpp"
+#include "powerlaw_detail.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace gouge::stats {
+namespace detail {
+
+std::size_t Distinct::lower_bound(double x) const noexcept {
+  return static_cast<std::size_t>(std::ranges::lower_bound(value, x) - value.begin());
+}
+
+void make_distinct(std::span<const double> sorted, Distinct& out) {
+  out.value.clear();
+  out.count.clear();
+  for (const double x : sorted) {
+    if (!out.value.empty() && out.value.back() == x) {
+      ++out.count.back();
+    } else {
+      out.value.push_back(x);
+      out.count.push_back(1);
+    }
+  }
+  const std::size_t d = out.value.size();
+  out.log_value.resize(d);
+  out.above.assign(d + 1, 0);
+  out.log_above.assign(d + 1, 0.0);
+  for (std::size_t i = d; i-- > 0;) {
+    out.log_value[i] = std::log(out.value[i]);
+    out.above[i] = out.above[i + 1] + out.count[i];
+    out.log_above[i] = out.log_above[i + 1] + static_cast<double>(out.count[i]) * out.log_value[i];
+  }
+}
+
+std::vector<double> sorted_checked(std::span<const double> data, bool discrete) {
+  std::vector<double> sorted(data.begin(), data.end());
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const double x = sorted[i];
+    if (!std::isfinite(x) || !(x > 0.0))
+      throw std::invalid_argument(fmt::format("power-law data: value {} (index {}) is not positive and finite", x, i));
+    if (discrete && (x != std::floor(x) || x < 1.0))
+      throw std::invalid_argument(fmt::format("discrete power-law data: value {} (index {}) is not an integer >= 1", x, i));
+  }
+  std::ranges::sort(sorted);
+  return sorted;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::Distinct;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+/// Exponent, log-likelihood and standard error of a tail starting at distinct index i.
+struct TailFit {
+  double alpha = nan, loglikelihood = nan, sigma = nan, zeta = nan;
+};
+
+TailFit fit_continuous_tail(const Distinct& d, std::size_t i) {
+  const auto m = static_cast<double>(d.above[i]);
+  const double lx = d.log_value[i];
+  const double s = d.log_above[i] - m * lx;  // Σ ln(x/xmin)
+  TailFit f;
+  if (!(s > 0.0)) return f;
+  f.alpha = 1.0 + m / s;
+  f.loglikelihood = m * std::log(f.alpha - 1.0) - m * lx - f.alpha * s;
+  f.sigma = (f.alpha - 1.0) / std::sqrt(m);
+  return f;
+}
+
+TailFit fit_discrete_tail(const Distinct& d, std::size_t i) {
+  const auto m = static_cast<double>(d.above[i]);
+  const double q = d.value[i];
+  const double mean_log = d.log_above[i] / m;
+  TailFit f;
+  if (!(mean_log > d.log_value[i])) return f;
+  // Score: E_α[ln X] − mean ln x, with E_α[ln X] = −ζ'(α, q)/ζ(α, q) decreasing in α.
+  auto score = [&](double a) {
+    const auto z = hurwitz_zeta_derivatives(a, q);
+    return -z.d1 / z.value - mean_log;
+  };
+  double lo = 1.0 + 1e-9, hi = 2.0;
+  double flo = score(lo), fhi = score(hi);
+  while (fhi > 0.0 && hi < 60.0) {
+    lo = hi;
+    flo = fhi;
+    hi *= 1.6;
+    fhi = score(hi);
+  }
+  if (!(flo > 0.0) || !(fhi <= 0.0)) return f;
+  f.alpha = detail::find_root(score, lo, hi, flo, fhi, 1e-13);
+  const auto z = hurwitz_zeta_derivatives(f.alpha, q);
+  f.zeta = z.value;
+  f.loglikelihood = -m * std::log(z.value) - f.alpha * d.log_above[i];
+  const double r = z.d1 / z.value;
+  const double variance = z.d2 / z.value - r * r;
+  f.sigma = variance > 0.0 ? 1.0 / std::sqrt(m * variance) : nan;
+  return f;
+}
+
+/// Clauset's continuous KS distance of the tail at i; stops early (returning a value > bound)
+/// as soon as the running maximum exceeds bound.
+double ks_continuous(const Distinct& d, std::size_t i, double alpha, double bound) {
+  const auto m = static_cast<double>(d.above[i]);
+  const double lx = d.log_value[i];
+  const double e = alpha - 1.0;
+  double worst = 0.0;
+  for (std::size_t k = i; k < d.size(); ++k) {
+    const double fit = -std::expm1(e * (lx - d.log_value[k]));
+    const auto first = static_cast<double>(d.above[i] - d.above[k]);
+    const double last = first + static_cast<double>(std::max<std::size_t>(d.count[k], 1) - 1);
+    worst = std::max({worst, std::abs(fit - first / m), std::abs(fit - last / m)});
+    if (worst > bound) return worst;
+  }
+  return worst;
+}
+
+/// Discrete KS distance (inclusive CDFs at every integer ≥ xmin), early exit as above.
+double ks_discrete(const Distinct& d, std::size_t i, double alpha, double zeta0, double bound) {
+  const auto m = static_cast<double>(d.above[i]);
+  double cumulative = std::pow(d.value[i], -alpha);  // Σ_{x = xmin}^{v_k} x^-α
+  double worst = 0.0;
+  for (std::size_t k = i;; ++k) {
+    const double empirical = static_cast<double>(d.above[i] - d.above[k + 1]) / m;
+    worst = std::max(worst, std::abs(cumulative / zeta0 - empirical));
+    if (worst > bound || k + 1 == d.size()) return worst;
+    const double next = d.value[k + 1];
+    const double gap = next - d.value[k];
+    double before_next = cumulative;  // Σ up to next − 1
+    if (gap <= 16.0) {
+      for (double x = d.value[k] + 1.0; x < next; x += 1.0) before_next += std::pow(x, -alpha);
+    } else {
+      before_next = zeta0 - hurwitz_zeta(alpha, next);
+    }
+    if (gap > 1.0) worst = std::max(worst, std::abs(before_next / zeta0 - empirical));
+    cumulative = before_next + std::pow(next, -alpha);
+  }
+}
+
+PowerLawFit make_fit(const Distinct& d, std::size_t i, bool discrete, const TailFit& t, double ks) {
+  PowerLawFit fit;
+  fit.discrete = discrete;
+  fit.alpha = t.alpha;
+  fit.xmin = d.value[i];
+  fit.n = d.n();
+  fit.n_tail = d.above[i];
+  fit.ks_distance = ks;
+  fit.loglikelihood = t.loglikelihood;
+  fit.sigma = t.sigma;
+  return fit;
+}
+
+TailFit fit_tail(const Distinct& d, std::size_t i, bool discrete) {
+  return discrete ? fit_discrete_tail(d, i) : fit_continuous_tail(d, i);
+}
+
+double ks_tail(const Distinct& d, std::size_t i, bool discrete, const TailFit& t, double bound) {
+  return discrete ? ks_discrete(d, i, t.alpha, t.zeta, bound) : ks_continuous(d, i, t.alpha, bound);
+}
+
+/// Fit on prepared data: the workhorse of fit_power_law() and of each bootstrap set.
+PowerLawFit fit_distinct(const Distinct& d, const PowerLawOptions& options) {
+  const bool discrete = options.discrete;
+  if (options.xmin) {
+    // The tail x ≥ xmin with xmin itself as the first (possibly empty) level.
+    const double xmin = *options.xmin;
+    const std::size_t i = d.lower_bound(xmin);
+    if (!(xmin > 0.0) || i + 1 >= d.size())
+      throw std::invalid_argument(fmt::format("xmin = {} leaves fewer than two distinct values in the tail", xmin));
+    if (discrete && xmin != std::floor(xmin)) throw std::invalid_argument(fmt::format("discrete fit: xmin = {} is not an integer", xmin));
+    Distinct tail;
+    const std::size_t dn = d.size() - i + (d.value[i] != xmin ? 1U : 0U);
+    tail.value.reserve(dn);
+    tail.count.reserve(dn);
+    if (d.value[i] != xmin) {
+      tail.value.push_back(xmin);
+      tail.count.push_back(0);
+    }
+    for (std::size_t k = i; k < d.size(); ++k) {
+      tail.value.push_back(d.value[k]);
+      tail.count.push_back(d.count[k]);
+    }
+    tail.log_value.assign(dn, 0.0);
+    tail.above.assign(dn + 1, 0);
+    tail.log_above.assign(dn + 1, 0.0);
+    for (std::size_t k = dn; k-- > 0;) {
+      tail.log_value[k] = std::log(tail.value[k]);
+      tail.above[k] = tail.above[k + 1] + tail.count[k];
+      tail.log_above[k] = tail.log_above[k + 1] + static_cast<double>(tail.count[k]) * tail.log_value[k];
+    }
+    const TailFit t = fit_tail(tail, 0, discrete);
+    if (std::isnan(t.alpha)) throw std::invalid_argument(fmt::format("no power-law fit above xmin = {}", xmin));
+    PowerLawFit fit = make_fit(tail, 0, discrete, t, ks_tail(tail, 0, discrete, t, HUGE_VAL));
+    fit.n = d.n();
+    return fit;
+  }
+  const std::size_t min_tail = std::max<std::size_t>(options.min_tail, 2);
+  double best = HUGE_VAL;
+  std::size_t best_i = d.size();
+  TailFit best_t;
+  for (std::size_t i = 0; i + 1 < d.size() && d.above[i] >= min_tail; ++i) {
+    const TailFit t = fit_tail(d, i, discrete);
+    if (std::isnan(t.alpha) || std::isnan(t.loglikelihood)) continue;
+    const double ks = ks_tail(d, i, discrete, t, best);
+    if (ks < best) {
+      best = ks;
+      best_i = i;
+      best_t = t;
+    }
+  }
+  if (best_i == d.size())
+    throw std::invalid_argument(fmt::format("no power-law fit: need at least {} values in a tail with two distinct values", min_tail));
+  return make_fit(d, best_i, discrete, best_t, best);
+}
+
+/// Draws from p(x) = x^-α / ζ(α, xmin) on the integers x ≥ xmin, by table lookup of the CCDF
+/// (exact inversion; beyond the table by bisection on ζ).
+class DiscretePowerLawSampler {
+ public:
+  DiscretePowerLawSampler(double xmin, double alpha) : xmin_(xmin), alpha_(alpha), zeta0_(hurwitz_zeta(alpha, xmin)) {
+    // ccdf_[k] = P(X ≥ xmin + k).
+    double tail = zeta0_;
+    ccdf_.push_back(1.0);
+    for (std::size_t k = 0; k < (1U << 20U) && ccdf_.back() > 1e-7; ++k) {
+      tail -= std::pow(xmin + static_cast<double>(k), -alpha);
+      ccdf_.push_back(tail / zeta0_);
+    }
+  }
+  double operator()(Rng& rng) const {
+    const double u = uniform_pos(rng);  // X = max{x : P(X ≥ x) ≥ u}
+    if (u > ccdf_.back()) {
+      // ccdf_ is decreasing: first k with ccdf_[k] < u, then X = xmin + k − 1.
+      const auto it = std::upper_bound(ccdf_.begin(), ccdf_.end(), u, std::greater<>());
+      return xmin_ + static_cast<double>(it - ccdf_.begin() - 1);
+    }
+    double lo = xmin_ + static_cast<double>(ccdf_.size() - 1);  // P(X ≥ lo) ≥ u
+    double hi = lo * 2.0;
+    while (hurwitz_zeta(alpha_, hi) / zeta0_ >= u) hi *= 2.0;
+    while (hi - lo > 1.0) {
+      const double mid = std::floor(0.5 * (lo + hi));
+      (hurwitz_zeta(alpha_, mid) / zeta0_ >= u ? lo : hi) = mid;
+    }
+    return lo;
+  }
+
+ private:
+  double xmin_, alpha_, zeta0_;
+  std::vector<double> ccdf_;
+};
+
+}  // namespace
+
+PowerLawFit fit_power_law(std::span<const double> data, const PowerLawOptions& options) {
+  const auto sorted = detail::sorted_checked(data, options.discrete);
+  Distinct d;
+  detail::make_distinct(sorted, d);
+  if (d.size() < 2) throw std::invalid_argument("power-law fit: need at least two distinct values");
+  return fit_distinct(d, options);
+}
+
+std::vector<XminScanPoint> scan_xmin(std::span<const double> data, bool discrete, std::size_t min_tail) {
+  const auto sorted = detail::sorted_checked(data, discrete);
+  Distinct d;
+  detail::make_distinct(sorted, d);
+  std::vector<XminScanPoint> curve;
+  for (std::size_t i = 0; i + 1 < d.size() && d.above[i] >= std::max<std::size_t>(min_tail, 2); ++i) {
+    const TailFit t = fit_tail(d, i, discrete);
+    if (std::isnan(t.alpha)) continue;
+    curve.push_back({d.value[i], t.alpha, t.sigma, ks_tail(d, i, discrete, t, HUGE_VAL), d.above[i]});
+  }
+  return curve;
+}
+
+BootstrapResult bootstrap_power_law(std::span<const double> data, const PowerLawFit& fit,
+                                    const PowerLawOptions& options, const BootstrapOptions& bootstrap) {
+  const auto sorted = detail::sorted_checked(data, options.discrete);
+  const std::size_t n = sorted.size();
+  const auto below = static_cast<std::size_t>(std::ranges::lower_bound(sorted, fit.xmin) - sorted.begin());
+  const double p_tail = static_cast<double>(n - below) / static_cast<double>(n);
+  std::optional<DiscretePowerLawSampler> discrete_sampler;
+  if (options.discrete) discrete_sampler.emplace(fit.xmin, fit.alpha);
+
+  BootstrapResult result;
+  result.sets = bootstrap.sets;
+  result.ks_distances.assign(bootstrap.sets, nan);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    std::vector<double> synthetic(n);
+    Distinct d;
+    for (std::size_t b = next++; b < bootstrap.sets; b = next++) {
+      Rng rng = stream_rng(bootstrap.seed, b);
+      for (double& x : synthetic) {
+        if (below == 0 || uniform01(rng) < p_tail) {
+          x = discrete_sampler ? (*discrete_sampler)(rng) : pareto(rng, fit.xmin, fit.alpha);
+        } else {
+          x = sorted[uniform_index(rng, below)];
+        }
+      }
+      std::ranges::sort(synthetic);
+      detail::make_distinct(synthetic, d);
+      try {
+        result.ks_distances[b] = d.size() < 2 ? HUGE_VAL : fit_distinct(d, options).ks_distance;
+      } catch (const std::invalid_argument&) {
+        result.ks_distances[b] = HUGE_VAL;  // no fit possible: as bad as it gets
+      }
+    }
+  };
+  unsigned threads = bootstrap.threads == 0 ? std::max(1U, std::thread::hardware_concurrency()) : bootstrap.threads;
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(bootstrap.sets, 1)));
+  std::vector<std::jthread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  pool.clear();
+  std::size_t exceed = 0;
+  for (const double ks : result.ks_distances) exceed += ks >= fit.ks_distance ? 1U : 0U;
+  result.p_value = bootstrap.sets ? static_cast<double>(exceed) / static_cast<double>(bootstrap.sets) : nan;
+  return result;
+}
+
+TruncatedPowerLawFit fit_doubly_truncated_power_law(std::span<const double> data, double xmin, double xmax) {
+  if (!(xmin > 0.0) || !(xmax > xmin) || !std::isfinite(xmax))
+    throw std::invalid_argument(fmt::format("doubly truncated power law: need 0 < xmin < xmax, got [{}, {}]", xmin, xmax));
+  std::vector<double> logs;
+  for (const double x : data)
+    if (x >= xmin && x <= xmax) logs.push_back(std::log(x / xmin));
+  if (logs.size() < 2) throw std::invalid_argument("doubly truncated power law: fewer than two values in [xmin, xmax]");
+  std::ranges::sort(logs);
+  const auto m = static_cast<double>(logs.size());
+  double s = 0.0;
+  for (const double l : logs) s += l;
+  const double lr = std::log(xmax / xmin);
+  // ln L(α) = m ln C − α Σ ln x with C = u / (xmin^u (e^{u lr} − 1)), u = 1 − α, lr = ln(xmax/xmin):
+  // = m ln(u / expm1(u lr)) − m ln xmin − α s, s = Σ ln(x/xmin); ln(u/expm1(u lr)) → −ln lr − u lr/2.
+  auto loglik = [&](double alpha) {
+    const double u = 1.0 - alpha;
+    const double log_norm = std::abs(u * lr) < 1e-10 ? -std::log(lr) - 0.5 * u * lr
+                                                     : std::log(u / std::expm1(u * lr));
+    return m * (log_norm - std::log(xmin)) - alpha * s;
+  };
+  TruncatedPowerLawFit fit;
+  fit.xmin = xmin;
+  fit.xmax = xmax;
+  fit.n_tail = logs.size();
+  fit.alpha = detail::maximize_golden(loglik, -20.0, 20.0, 1e-13);
+  fit.loglikelihood = loglik(fit.alpha);
+  const double h = 1e-4 * (1.0 + std::abs(fit.alpha));
+  const double curvature = (loglik(fit.alpha + h) - 2.0 * fit.loglikelihood + loglik(fit.alpha - h)) / (h * h);
+  fit.sigma = curvature < 0.0 ? 1.0 / std::sqrt(-curvature) : nan;
+  // KS, continuous convention; CDF = ((x/xmin)^u − 1) / (r^u − 1).
+  const double u = 1.0 - fit.alpha;
+  double worst = 0.0;
+  for (std::size_t j = 0; j < logs.size(); ++j) {
+    const double cdf = std::abs(u) < 1e-12 ? logs[j] / lr : std::expm1(u * logs[j]) / std::expm1(u * lr);
+    worst = std::max(worst, std::abs(cdf - static_cast<double>(j) / m));
+  }
+  fit.ks_distance = worst;
+  return fit;
+}
+
+}  // namespace gouge::stats
