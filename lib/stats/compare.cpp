@@ -3,7 +3,7 @@
 #include <gouge/stats/powerlaw.hpp>
 #include <gouge/stats/special.hpp>
 
-#include "optimize.hpp"
+#include "powerlaw_optimize.hpp"
 #include "powerlaw_detail.hpp"
 
 #include <fmt/format.h>

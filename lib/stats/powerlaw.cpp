@@ -2,7 +2,7 @@
 #include <gouge/stats/random.hpp>
 #include <gouge/stats/special.hpp>
 
-#include "optimize.hpp"
+#include "powerlaw_optimize.hpp"
 #include "powerlaw_detail.hpp"
 
 #include <fmt/format.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Private: small derivative-free optimisers and root finders (no Boost, no allocation).
+// Private (power-law estimators): small derivative-free optimisers and root finders (no Boost, no allocation).
 #include <algorithm>
 #include <array>
 #include <cmath>
