@@ -75,7 +75,9 @@ double anderson_darling_normal_p(double a2, std::size_t n) noexcept {
   const auto m = static_cast<double>(n);
   const double a = a2 * (1.0 + 0.75 / m + 2.25 / (m * m));
   double p = 0.0;
-  if (a >= 0.6) p = std::exp(1.2937 - 5.709 * a + 0.0186 * a * a);
+  // The fitted exponent turns upwards past its minimum at A* = 5.709/0.0372 ≈ 153.5: p is 0 there.
+  if (a >= 153.467) p = 0.0;
+  else if (a >= 0.6) p = std::exp(1.2937 - 5.709 * a + 0.0186 * a * a);
   else if (a >= 0.34) p = std::exp(0.9177 - 4.279 * a - 1.38 * a * a);
   else if (a >= 0.2) p = 1.0 - std::exp(-8.318 + 42.796 * a - 59.938 * a * a);
   else p = 1.0 - std::exp(-13.436 + 101.14 * a - 223.73 * a * a);

@@ -3,3 +3,4 @@
 gouge_add_test(stats_table SOURCES test_table.cpp LIBS gouge::stats)
 
 # ---- stats-seismic tests below this line ----
+gouge_add_test(stats_bvalue SOURCES test_bvalue.cpp LIBS gouge::stats)

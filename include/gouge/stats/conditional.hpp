@@ -54,7 +54,8 @@ struct NormalFit {
 /// (throws std::invalid_argument otherwise).
 [[nodiscard]] NormalFit normal_fit(std::span<const double> x);
 
-/// Anderson-Darling p-value for normality from A² and n (the approximation of normal_fit).
+/// Anderson-Darling p-value for normality from A² and n (the approximation of normal_fit; 0 for
+/// A*² ≥ 153.467, where the fitted exponent would turn upwards).
 [[nodiscard]] double anderson_darling_normal_p(double a2, std::size_t n) noexcept;
 
 /// Binned conditional probabilities.
