@@ -327,6 +327,11 @@ Sample generate(const SampleOptions& o, SampleReport* report) {
     *report = measure(out);
     report->stretch = s;
     report->map_a = u.a, report->map_b = u.b, report->map_d = u.d;
+    report->seeds.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = points[k].x() * to_m, y = points[k].y() * to_m;
+      report->seeds[k] = {u.a * x + u.b * y, u.d * y};
+    }
   }
   return out;
 }

@@ -1,6 +1,7 @@
 // Sample measurement, validation and the text file format of docs/samples.md.
 #include "atomic_write.hpp"
 
+#include <gouge/geometry/overlap.hpp>
 #include <gouge/sample/sample.hpp>
 
 #include <fmt/format.h>
@@ -63,19 +64,6 @@ Box bounds(const geometry::Polygon& p) {
   return b;
 }
 
-/// Separating-axis depth: how far b reaches into a across a's least penetrated edge (≤ 0: apart or
-/// touching), for b translated by dx.
-double reach(const geometry::Polygon& a, const geometry::Polygon& b, double dx) {
-  double depth = HUGE_VAL;
-  for (int i = 0; i < a.size(); ++i) {
-    const Vec2 p = a[i], e = a[(i + 1) % a.size()] - p;
-    double deepest = -HUGE_VAL;
-    for (const Vec2& v : b) deepest = std::max(deepest, cross(e, Vec2(v.x() + dx, v.y()) - p));
-    depth = std::min(depth, deepest / e.norm());
-  }
-  return depth;
-}
-
 /// Index of the first particle that is not acceptable, with the reason; -1 when all are.
 std::ptrdiff_t find_problem(const Sample& s, std::string& why) {
   const auto n = static_cast<std::ptrdiff_t>(s.cells.size());
@@ -100,8 +88,8 @@ std::ptrdiff_t find_problem(const Sample& s, std::string& why) {
       why = fmt::format("particle {} reaches y = {} outside the box 0 ≤ y ≤ {}", i, b.y0 < 0 ? b.y0 : b.y1, s.height);
       return i;
     }
-    if (b.x1 - b.x0 >= s.width / 2) {
-      why = fmt::format("particle {} is {} wide, not narrower than half the period {}", i, b.x1 - b.x0, s.width);
+    if (b.x1 - b.x0 >= s.width) {
+      why = fmt::format("particle {} is {} wide, not narrower than the period {}", i, b.x1 - b.x0, s.width);
       return i;
     }
     size = std::max({size, b.x1 - b.x0, b.y1 - b.y0});
@@ -134,12 +122,15 @@ std::ptrdiff_t find_problem(const Sample& s, std::string& why) {
           seen[static_cast<std::size_t>(j)] = i;
           const Box& bj = boxes[static_cast<std::size_t>(j)];
           const geometry::Polygon& pj = s.cells[static_cast<std::size_t>(j)];
-          const double tol = 1e-9 * std::sqrt(std::max(geometry::area(pi), geometry::area(pj)));
+          const double tol = 1e-12 * std::min(geometry::area(pi), geometry::area(pj));
           for (int image = -1; image <= 1; ++image) {
             const double shift = image * s.width;
             if (bj.x0 + shift >= bi.x1 || bj.x1 + shift <= bi.x0 || bj.y0 >= bi.y1 || bj.y1 <= bi.y0) continue;
-            if (std::min(reach(pi, pj, shift), reach(pj, pi, -shift)) > tol) {
-              why = fmt::format("particle {} overlaps particle {}{}", j, i, image == 0 ? "" : " (across the periodic boundary)");
+            geometry::Polygon moved = pj;
+            for (Vec2& v : moved) v.x() += shift;
+            if (const geometry::Overlap ov = geometry::overlap(pi, moved); !(ov.area <= tol)) {
+              why = fmt::format("particle {} overlaps particle {} by an area of {:.3g}{}", j, i, ov.area,
+                                image == 0 ? "" : " across the periodic boundary");
               return j;
             }
           }

@@ -64,6 +64,9 @@ struct SampleReport {
   double total_area = 0;      ///< Σ cell areas (m²); equals width × height when unshrunk
   int max_vertices = 0;       ///< largest vertex count of a cell
   int n_wall = 0;             ///< number of wall cells (both layers)
+  /// generate() only: the Voronoi seed of each cell, mapped by U (not snapped to the grid), so
+  /// that cell k is the set of points of the box nearest to seeds[k] in the metric of U⁻ᵀU⁻¹.
+  std::vector<Vec2> seeds;
 };
 
 /// Builds a sample. Throws std::invalid_argument with a message naming the option when an option
@@ -73,7 +76,7 @@ struct SampleReport {
 [[nodiscard]] Sample generate(const SampleOptions& options, SampleReport* report = nullptr);
 
 /// Measures ⟨λ⟩, its spread, S, the total area, the largest vertex count and the wall count of a sample
-/// (stretch and map fields stay at their defaults).
+/// (stretch, map and seeds stay at their defaults).
 [[nodiscard]] SampleReport measure(const Sample& sample);
 
 /// Writes a sample in the text format of docs/samples.md, 17 significant digits (exact round trip).
@@ -83,7 +86,7 @@ void write_sample(const Sample& sample, const std::filesystem::path& path);
 
 /// Reads and validates a sample file. Throws std::runtime_error with "file:line: what was expected"
 /// on malformed text, wrong counts, a polygon that is not convex, clockwise, over capacity, outside
-/// 0 ≤ y ≤ height, or that overlaps another one.
+/// 0 ≤ y ≤ height or not narrower than the period, or that overlaps another one (area above 10⁻¹² of the smaller).
 [[nodiscard]] Sample read_sample(const std::filesystem::path& path);
 
 /// Why a sample is not valid (same checks as read_sample after parsing), or empty when it is.

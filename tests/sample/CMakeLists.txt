@@ -1,0 +1,6 @@
+gouge_add_test(test_sample SOURCES test_generate.cpp test_sample_io.cpp LIBS gouge::core)
+if(TARGET gouge-sample)
+  find_package(nlohmann_json REQUIRED)
+  gouge_add_test(test_gouge_sample SOURCES test_gouge_sample.cpp LIBS gouge::core nlohmann_json::nlohmann_json)
+  add_dependencies(test_gouge_sample gouge-sample)
+endif()
