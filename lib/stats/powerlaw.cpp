@@ -1,5 +1,4 @@
 #include <gouge/stats/powerlaw.hpp>
-#include <gouge/stats/random.hpp>
 #include <gouge/stats/special.hpp>
 
 #include "powerlaw_optimize.hpp"
@@ -225,42 +224,37 @@ PowerLawFit fit_distinct(const Distinct& d, const PowerLawOptions& options) {
   return make_fit(d, best_i, discrete, best_t, best);
 }
 
-/// Draws from p(x) = x^-α / ζ(α, xmin) on the integers x ≥ xmin, by table lookup of the CCDF
-/// (exact inversion; beyond the table by bisection on ζ).
-class DiscretePowerLawSampler {
- public:
-  DiscretePowerLawSampler(double xmin, double alpha) : xmin_(xmin), alpha_(alpha), zeta0_(hurwitz_zeta(alpha, xmin)) {
-    // ccdf_[k] = P(X ≥ xmin + k).
-    double tail = zeta0_;
-    ccdf_.push_back(1.0);
-    for (std::size_t k = 0; k < (1U << 20U) && ccdf_.back() > 1e-7; ++k) {
-      tail -= std::pow(xmin + static_cast<double>(k), -alpha);
-      ccdf_.push_back(tail / zeta0_);
-    }
-  }
-  double operator()(Rng& rng) const {
-    const double u = uniform_pos(rng);  // X = max{x : P(X ≥ x) ≥ u}
-    if (u > ccdf_.back()) {
-      // ccdf_ is decreasing: first k with ccdf_[k] < u, then X = xmin + k − 1.
-      const auto it = std::upper_bound(ccdf_.begin(), ccdf_.end(), u, std::greater<>());
-      return xmin_ + static_cast<double>(it - ccdf_.begin() - 1);
-    }
-    double lo = xmin_ + static_cast<double>(ccdf_.size() - 1);  // P(X ≥ lo) ≥ u
-    double hi = lo * 2.0;
-    while (hurwitz_zeta(alpha_, hi) / zeta0_ >= u) hi *= 2.0;
-    while (hi - lo > 1.0) {
-      const double mid = std::floor(0.5 * (lo + hi));
-      (hurwitz_zeta(alpha_, mid) / zeta0_ >= u ? lo : hi) = mid;
-    }
-    return lo;
-  }
-
- private:
-  double xmin_, alpha_, zeta0_;
-  std::vector<double> ccdf_;
-};
-
 }  // namespace
+
+DiscretePowerLawSampler::DiscretePowerLawSampler(double xmin, double alpha)
+    : xmin_(xmin), alpha_(alpha), zeta0_(hurwitz_zeta(alpha, xmin)) {
+  if (!(xmin >= 1.0) || xmin != std::floor(xmin) || !(alpha > 1.0))
+    throw std::invalid_argument(fmt::format("discrete power law: need integer xmin >= 1 and alpha > 1, got {}, {}", xmin, alpha));
+  // ccdf_[k] = P(X >= xmin + k), down to 1e-7 or 2^20 entries.
+  double tail = zeta0_;
+  ccdf_.push_back(1.0);
+  for (std::size_t k = 0; k < (1U << 20U) && ccdf_.back() > 1e-7; ++k) {
+    tail -= std::pow(xmin + static_cast<double>(k), -alpha);
+    ccdf_.push_back(tail / zeta0_);
+  }
+}
+
+double DiscretePowerLawSampler::operator()(Rng& rng) const {
+  const double u = uniform_pos(rng);  // X = max{x : P(X >= x) >= u}
+  if (u > ccdf_.back()) {
+    // First k with ccdf_[k] < u (ccdf_ decreases); then X = xmin + k - 1.
+    const auto it = std::upper_bound(ccdf_.begin(), ccdf_.end(), u, std::greater<>());
+    return xmin_ + static_cast<double>(it - ccdf_.begin() - 1);
+  }
+  double lo = xmin_ + static_cast<double>(ccdf_.size() - 1);  // P(X >= lo) >= u
+  double hi = lo * 2.0;
+  while (hurwitz_zeta(alpha_, hi) / zeta0_ >= u) hi *= 2.0;
+  while (hi - lo > 1.0) {
+    const double mid = std::floor(0.5 * (lo + hi));
+    (hurwitz_zeta(alpha_, mid) / zeta0_ >= u ? lo : hi) = mid;
+  }
+  return lo;
+}
 
 PowerLawFit fit_power_law(std::span<const double> data, const PowerLawOptions& options) {
   const auto sorted = detail::sorted_checked(data, options.discrete);

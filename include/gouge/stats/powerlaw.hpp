@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <gouge/stats/random.hpp>
+
 namespace gouge::stats {
 
 /// A power-law tail p(x) ∝ x^−α for x ≥ xmin.
@@ -56,6 +58,20 @@ struct XminScanPoint {
 /// The fit for every candidate xmin (each distinct value but the largest, tail ≥ min_tail).
 [[nodiscard]] std::vector<XminScanPoint> scan_xmin(std::span<const double> data, bool discrete,
                                                    std::size_t min_tail = 2);
+
+/// Exact sampler of the discrete power law p(x) = x^−α / ζ(α, xmin) on the integers x ≥ xmin:
+/// inversion of the CCDF, tabulated down to 1e−7 (binary search), beyond by bisection on ζ.
+class DiscretePowerLawSampler {
+ public:
+  /// Throws std::invalid_argument unless xmin is an integer ≥ 1 and α > 1.
+  DiscretePowerLawSampler(double xmin, double alpha);
+  /// One variate (an integer value as a double).
+  double operator()(Rng& rng) const;
+
+ private:
+  double xmin_, alpha_, zeta0_;
+  std::vector<double> ccdf_;
+};
 
 /// Options of bootstrap_power_law().
 struct BootstrapOptions {
