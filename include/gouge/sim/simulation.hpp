@@ -1,0 +1,633 @@
+#pragma once
+/// @file
+/// `gouge::Simulation<Law, Integrator>`: a sheared packing of rigid convex polygons.
+///
+/// The particle store is a structure of arrays in sample order. Each step:
+///   1. the integrator predicts all degrees of freedom; the wall layers are put on their lines;
+///   2. the Verlet list is rebuilt if some particle moved more than skin/2 (histories carried over);
+///   3. world-frame vertices and boxes are computed once per particle;
+///   4. every listed pair is tested (box, then overlap()); the law gives the force and the new
+///      history of each contact; forces, torques and wall loads are accumulated;
+///   5. a non-finite value or a containment stops the step with a SimulationError;
+///   6. the integrator corrects with the accelerations; the walls are put on their lines again.
+/// Nothing in the loop allocates (after the first steps) or calls a virtual function.
+///
+/// The default Simulation<DefaultLaw, Gear5> and Simulation<DefaultLaw, VelocityVerlet> are
+/// compiled into gouge::core (lib/sim/simulation.cpp).
+
+#include <gouge/boundary/shear_cell.hpp>
+#include <gouge/contact/default_law.hpp>
+#include <gouge/contact/law.hpp>
+#include <gouge/contact/pair.hpp>
+#include <gouge/geometry/box.hpp>
+#include <gouge/geometry/overlap.hpp>
+#include <gouge/geometry/polygon.hpp>
+#include <gouge/integrate/gear.hpp>
+#include <gouge/integrate/integrator.hpp>
+#include <gouge/integrate/verlet.hpp>
+#include <gouge/neighbor/verlet_list.hpp>
+#include <gouge/sample/sample.hpp>
+#include <gouge/sim/error.hpp>
+#include <gouge/sim/observables.hpp>
+#include <gouge/sim/parameters.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace gouge {
+
+/// Mean mass of the bulk particles of a sample at areal density rho (all particles if no bulk).
+[[nodiscard]] inline double mean_bulk_mass(const sample::Sample& s, double rho) {
+  double sum = 0, all = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < s.cells.size(); ++k) {
+    const double m = rho * geometry::area(s.cells[k]);
+    all += m;
+    if (s.kinds[k] == sample::Kind::bulk) {
+      sum += m;
+      ++n;
+    }
+  }
+  if (n > 0) return sum / static_cast<double>(n);
+  return s.cells.empty() ? 0.0 : all / static_cast<double>(s.cells.size());
+}
+
+/// Per-contact state kept between steps and shown to output. Trivially copyable (checkpoints).
+template <class History>
+struct ContactRecord {
+  History history{};        ///< the law's history
+  double fn = 0, ft = 0;    ///< last forces on i (normal, tangential)
+  double xi = 0;            ///< ξ for output
+  double delta = 0;         ///< δ
+  double length = 0;        ///< |S|: also the fallback when S vanishes
+  double energy = 0;        ///< stored elastic energy
+  double px = 0, py = 0;    ///< application point (i's frame of images)
+  double nx = 1, ny = 0;    ///< normal, i into j: also the fallback when S vanishes
+  std::uint8_t active = 0;  ///< 1 when the pair overlaps
+  std::uint8_t sliding = 0; ///< 1 at the Coulomb limit
+};
+
+/// A shear simulation of polygons with contact law Law and integrator Integ.
+template <ContactLaw Law = DefaultLaw, Integrator Integ = Gear5>
+class Simulation {
+ public:
+  using law_type = Law;
+  using integrator_type = Integ;
+  using History = typename Law::History;
+  using Record = ContactRecord<History>;
+
+  /// Builds the simulation from a sample (particles at rest, walls moving) with a given law.
+  /// Throws std::invalid_argument naming the parameter when a parameter is out of range, when
+  /// Δt is above the integrator's stability bound (the message says which Δt would do), or when
+  /// the sample is inconsistent.
+  Simulation(const sample::Sample& sample, const SimulationParameters& params, Law law)
+      : params_(params), law_(std::move(law)), n_(sample.cells.size()), width_(sample.width),
+        integ_(3 * sample.cells.size(), params.dt, params.integrator),
+        list_(sample.width > 0 ? sample.width : 1.0, 1.0) {
+    setup(sample);
+  }
+
+  /// Builds the simulation with the default law made from params.material, its damping set
+  /// for the reference pair m_eff = m̄/2 (m̄ the mean bulk mass).
+  Simulation(const sample::Sample& sample, const SimulationParameters& params)
+    requires std::same_as<Law, DefaultLaw>
+      : Simulation(sample, params, make_default_law(params.material, 0.5 * mean_bulk_mass(sample, params.density))) {}
+
+  /// Advances one time step. Throws SimulationError (see error.hpp) when the step produces a
+  /// non-finite value or a containment.
+  void step() {
+    integ_.predict();
+    const double t = static_cast<double>(step_ + 1) * params_.dt;
+    impose_walls(t);
+    if (list_.needs_rebuild(neighbor_input())) rebuild();
+    update_world();
+    compute_forces();
+    integ_.correct(acc_);
+    impose_walls(t);
+    ++step_;
+  }
+
+  /// Runs `steps` steps and calls observer(*this) after every `every`-th step (every = 0: never).
+  template <class Observer>
+  void run(std::uint64_t steps, std::uint64_t every, Observer&& observer) {
+    for (std::uint64_t s = 0; s < steps; ++s) {
+      step();
+      if (every != 0 && step_ % every == 0) observer(std::as_const(*this));
+    }
+  }
+  /// Runs `steps` steps.
+  void run(std::uint64_t steps) {
+    for (std::uint64_t s = 0; s < steps; ++s) step();
+  }
+
+  // ---- global quantities ------------------------------------------------------------------
+
+  [[nodiscard]] std::uint64_t steps() const noexcept { return step_; }
+  [[nodiscard]] double time() const noexcept { return static_cast<double>(step_) * params_.dt; }
+  /// γ = (v_top − v_bottom) t / h.
+  [[nodiscard]] double strain() const noexcept {
+    return gap_ > 0 ? (walls_.top - walls_.bottom) * time() / gap_ : 0.0;
+  }
+  /// Gap h between the centre lines (mean centroid height) of the two wall layers (m).
+  [[nodiscard]] double gap() const noexcept { return gap_; }
+  [[nodiscard]] double width() const noexcept { return width_; }
+  [[nodiscard]] const SimulationParameters& parameters() const noexcept { return params_; }
+  [[nodiscard]] const Law& law() const noexcept { return law_; }
+  [[nodiscard]] const WallVelocities& wall_velocities() const noexcept { return walls_; }
+  /// Mean particle size ℓ̄ = √(mean cell area) (m).
+  [[nodiscard]] double mean_size() const noexcept { return mean_size_; }
+  /// Contact duration π√(m_eff/k_n) of the stiffest, lightest pair (s); 0 if the law has no kn.
+  [[nodiscard]] double shortest_contact_duration() const noexcept { return t_contact_; }
+
+  /// The global observables now (O(particles + pairs)).
+  [[nodiscard]] Observables observe() const {
+    Observables o;
+    o.step = step_;
+    o.time = time();
+    o.strain = strain();
+    for (std::size_t k = 0; k < n_; ++k) {
+      if (kind_[k] != sample::Kind::bulk) continue;
+      const double vx = integ_.velocity(k), vy = integ_.velocity(n_ + k), w = integ_.velocity(2 * n_ + k);
+      o.kinetic_translational += 0.5 * mass_[k] * (vx * vx + vy * vy);
+      o.kinetic_rotational += 0.5 * inertia_[k] * w * w;
+      const double va = affine_velocity(integ_.position(n_ + k));
+      o.k0_affine += 0.5 * mass_[k] * va * va;
+      if (profile_samples_ > 0) {
+        const double vp = profile_mean(integ_.position(n_ + k));
+        o.k0_profile += 0.5 * mass_[k] * vp * vp;
+      }
+    }
+    o.kinetic = o.kinetic_translational + o.kinetic_rotational;
+    o.profile_samples = profile_samples_;
+    o.shear_force_top = -wall_force_[2];
+    o.shear_force_bottom = wall_force_[0];
+    o.normal_force_top = wall_force_[3];
+    o.normal_force_bottom = -wall_force_[1];
+    o.shear_force = 0.5 * (o.shear_force_top + o.shear_force_bottom);
+    o.normal_force = 0.5 * (o.normal_force_top + o.normal_force_bottom);
+    o.friction_ratio = o.normal_force != 0.0 ? o.shear_force / o.normal_force : 0.0;
+    o.shear_stress = o.shear_force / width_;
+    o.normal_stress = o.normal_force / width_;
+    o.stored_energy = stored_energy_;
+    o.contacts = n_contacts_;
+    o.sliding_fraction = n_contacts_ > 0 ? static_cast<double>(n_sliding_) / n_contacts_ : 0.0;
+    o.coordination = n_bulk_ > 0 ? static_cast<double>(2 * n_bulk_bulk_ + (n_contacts_ - n_bulk_bulk_)) /
+                                       static_cast<double>(n_bulk_)
+                                 : 0.0;
+    const double area = width_ * (gap_ > 0 ? gap_ : 1.0);
+    for_each_contact([&](const ContactView& c) {
+      const Vec2 f_on_j = -(c.fn * c.normal + c.ft * perp(c.normal));
+      o.contact_stress += f_on_j * c.branch.transpose();
+    });
+    o.contact_stress /= area;
+    o.multiple_crossings = multiple_crossings_;
+    o.vanishing_lines = vanishing_lines_;
+    o.neighbor_builds = list_.builds();
+    return o;
+  }
+
+  // ---- K0 profile ---------------------------------------------------------------------------
+
+  /// Adds the current bulk velocities to the binned profile ⟨v_x⟩(y) behind Observables::k0_profile.
+  void accumulate_profile() {
+    for (std::size_t k = 0; k < n_; ++k) {
+      if (kind_[k] != sample::Kind::bulk) continue;
+      const std::size_t b = bin_of(integ_.position(n_ + k));
+      profile_sum_[b] += integ_.velocity(k);
+      profile_count_[b] += 1.0;
+    }
+    ++profile_samples_;
+  }
+  /// Forgets the accumulated profile (e.g. at the end of the transient).
+  void reset_profile() {
+    std::fill(profile_sum_.begin(), profile_sum_.end(), 0.0);
+    std::fill(profile_count_.begin(), profile_count_.end(), 0.0);
+    profile_samples_ = 0;
+  }
+  /// Bin centres (m) and mean ⟨v_x⟩ (m/s) of the accumulated profile (0 in empty bins).
+  [[nodiscard]] std::vector<std::pair<double, double>> profile() const {
+    std::vector<std::pair<double, double>> out;
+    const double dy = gap_ / static_cast<double>(profile_sum_.size());
+    for (std::size_t b = 0; b < profile_sum_.size(); ++b)
+      out.emplace_back(y_bottom_ + (static_cast<double>(b) + 0.5) * dy,
+                       profile_count_[b] > 0 ? profile_sum_[b] / profile_count_[b] : 0.0);
+    return out;
+  }
+
+  // ---- particles ----------------------------------------------------------------------------
+
+  [[nodiscard]] std::size_t size() const noexcept { return n_; }
+  [[nodiscard]] std::size_t bulk_count() const noexcept { return n_bulk_; }
+  [[nodiscard]] sample::Kind kind(std::size_t k) const noexcept { return kind_[k]; }
+  [[nodiscard]] double mass(std::size_t k) const noexcept { return mass_[k]; }
+  [[nodiscard]] double inertia(std::size_t k) const noexcept { return inertia_[k]; }
+  /// Centre of mass (x unwrapped: add any multiple of the width).
+  [[nodiscard]] Vec2 position(std::size_t k) const noexcept { return {integ_.position(k), integ_.position(n_ + k)}; }
+  /// Orientation θ, which is also the accumulated rotation since the start (rad, not wrapped).
+  [[nodiscard]] double rotation(std::size_t k) const noexcept { return integ_.position(2 * n_ + k); }
+  [[nodiscard]] Vec2 velocity(std::size_t k) const noexcept { return {integ_.velocity(k), integ_.velocity(n_ + k)}; }
+  [[nodiscard]] double angular_velocity(std::size_t k) const noexcept { return integ_.velocity(2 * n_ + k); }
+  /// Net contact force on particle k in the last step (N/m).
+  [[nodiscard]] Vec2 force(std::size_t k) const noexcept { return {force_[k], force_[n_ + k]}; }
+  /// Net torque on particle k in the last step (N).
+  [[nodiscard]] double torque(std::size_t k) const noexcept { return force_[2 * n_ + k]; }
+  /// World-frame vertices (counter-clockwise) of particle k at the last force evaluation.
+  [[nodiscard]] std::span<const Vec2> vertices(std::size_t k) const noexcept { return world_[k].vertices(); }
+  /// Body-frame vertices of particle k (about its centroid, at θ = 0).
+  [[nodiscard]] std::span<const Vec2> body_vertices(std::size_t k) const noexcept { return body_[k].vertices(); }
+
+  /// Sets the velocity and spin of a bulk particle (initial conditions, tests).
+  void set_velocity(std::size_t k, const Vec2& v, double omega) {
+    if (kind_[k] != sample::Kind::bulk) throw std::invalid_argument("set_velocity: particle " + std::to_string(k) + " is a wall particle");
+    integ_.set(k, integ_.position(k), v.x());
+    integ_.set(n_ + k, integ_.position(n_ + k), v.y());
+    integ_.set(2 * n_ + k, integ_.position(2 * n_ + k), omega);
+  }
+
+  // ---- contacts -----------------------------------------------------------------------------
+
+  /// Calls f(const ContactView&) for every contact of the last step, in (i, j) order.
+  template <class F>
+  void for_each_contact(F&& f) const {
+    const auto pairs = list_.pairs();
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const Record& r = records_[p];
+      if (r.active == 0) continue;
+      ContactView c;
+      c.i = pairs[p].i;
+      c.j = pairs[p].j;
+      c.point = {r.px, r.py};
+      c.normal = {r.nx, r.ny};
+      c.branch = {minimum_image(integ_.position(c.j) - integ_.position(c.i), width_),
+                  integ_.position(n_ + c.j) - integ_.position(n_ + c.i)};
+      c.delta = r.delta;
+      c.length = r.length;
+      c.xi = r.xi;
+      c.fn = r.fn;
+      c.ft = r.ft;
+      c.energy = r.energy;
+      c.sliding = r.sliding != 0;
+      f(std::as_const(c));
+    }
+  }
+  /// The candidate pairs and their records (same order; records with active = 0 are not contacts).
+  [[nodiscard]] std::span<const NeighborPair> pairs() const noexcept { return list_.pairs(); }
+  [[nodiscard]] std::span<const Record> records() const noexcept { return records_; }
+
+  // ---- checkpoints --------------------------------------------------------------------------
+
+  /// Visits every piece of state (archive.hpp protocol). Restoring into a Simulation built from
+  /// the same sample and parameters makes the continued run bit-identical to the uninterrupted one.
+  /// Throws std::runtime_error if the restored sizes do not fit this simulation.
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar("sim.particles", n_checked_);
+    ar("sim.step", step_);
+    integ_.serialize(ar);
+    list_.serialize(ar);
+    ar("sim.records", records_);
+    ar("sim.force", force_);
+    ar("sim.acc", acc_);
+    ar("sim.wall_force", wall_force_);
+    ar("sim.stored_energy", stored_energy_);
+    ar("sim.contacts", n_contacts_);
+    ar("sim.sliding", n_sliding_);
+    ar("sim.bulk_bulk", n_bulk_bulk_);
+    ar("sim.multiple_crossings", multiple_crossings_);
+    ar("sim.vanishing_lines", vanishing_lines_);
+    ar("sim.profile_sum", profile_sum_);
+    ar("sim.profile_count", profile_count_);
+    ar("sim.profile_samples", profile_samples_);
+    if (n_checked_ != n_ || integ_.size() != 3 * n_ || force_.size() != 3 * n_ || acc_.size() != 3 * n_ ||
+        records_.size() != list_.pairs().size() || wall_force_.size() != 4 ||
+        profile_sum_.size() != profile_count_.size() || profile_sum_.size() != bins_)
+      throw std::runtime_error("checkpoint does not fit this simulation (" + std::to_string(n_checked_) +
+                               " particles stored, " + std::to_string(n_) + " here)");
+    update_world();
+  }
+
+ private:
+  // ---- set-up -------------------------------------------------------------------------------
+  void setup(const sample::Sample& s) {
+    const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+    if (s.kinds.size() != n_) fail("sample: " + std::to_string(n_) + " cells but " + std::to_string(s.kinds.size()) + " kinds");
+    if (n_ == 0) fail("sample: no particles");
+    if (!(s.width > 0.0 && std::isfinite(s.width))) fail("sample: width must be positive");
+    if (!(params_.density > 0.0)) fail("material.density must be positive");
+    if (!(params_.dt > 0.0 && std::isfinite(params_.dt))) fail("run.dt must be positive");
+    if (!std::isfinite(params_.shear_rate)) fail("run.shear_rate must be finite");
+    if (!(params_.skin > 0.0)) fail("neighbor skin must be positive");
+    n_checked_ = n_;
+    mass_.resize(n_);
+    inertia_.resize(n_);
+    inv_mass_.resize(n_);
+    inv_inertia_.resize(n_);
+    radius_.resize(n_);
+    kind_ = s.kinds;
+    group_.resize(n_);
+    body_.resize(n_);
+    world_.resize(n_);
+    box_.resize(n_);
+    wall_x0_.assign(n_, 0.0);
+    force_.assign(3 * n_, 0.0);
+    acc_.assign(3 * n_, 0.0);
+    wall_force_.assign(4, 0.0);
+    double area_sum = 0, y_b = 0, y_t = 0;
+    std::size_t n_b = 0, n_t = 0;
+    for (std::size_t k = 0; k < n_; ++k) {
+      const auto& cell = s.cells[k];
+      const double a = geometry::area(cell);
+      if (!(a > 0.0)) fail("sample: cell " + std::to_string(k) + " has no positive area");
+      const Vec2 c = geometry::centroid(cell);
+      area_sum += a;
+      mass_[k] = params_.density * a;
+      inertia_[k] = params_.density * geometry::polar_moment(cell);
+      const bool bulk = kind_[k] == sample::Kind::bulk;
+      inv_mass_[k] = bulk ? 1.0 / mass_[k] : 0.0;
+      inv_inertia_[k] = bulk ? 1.0 / inertia_[k] : 0.0;
+      group_[k] = static_cast<std::uint8_t>(kind_[k]);
+      geometry::Polygon b;
+      double r = 0;
+      for (const Vec2& v : cell) {
+        b.push_back(v - c);
+        r = std::max(r, (v - c).norm());
+      }
+      body_[k] = b;
+      radius_[k] = r;
+      integ_.set(k, c.x(), 0.0);
+      integ_.set(n_ + k, c.y(), 0.0);
+      integ_.set(2 * n_ + k, 0.0, 0.0);
+      wall_x0_[k] = c.x();
+      if (bulk) {
+        ++n_bulk_;
+      } else if (kind_[k] == sample::Kind::bottom_wall) {
+        y_b += c.y();
+        ++n_b;
+      } else {
+        y_t += c.y();
+        ++n_t;
+      }
+      if (!bulk) walls_idx_.push_back(static_cast<std::uint32_t>(k));
+    }
+    mean_size_ = std::sqrt(area_sum / static_cast<double>(n_));
+    y_bottom_ = n_b > 0 ? y_b / static_cast<double>(n_b) : 0.0;
+    y_top_ = n_t > 0 ? y_t / static_cast<double>(n_t) : s.height;
+    gap_ = y_top_ - y_bottom_;
+    if (!(gap_ > 0.0)) gap_ = s.height > 0 ? s.height : mean_size_;
+    walls_ = gouge::wall_velocities(params_.wall_mode, params_.shear_rate, gap_);
+    bins_ = params_.profile_bins > 0 ? static_cast<std::size_t>(params_.profile_bins)
+                                     : static_cast<std::size_t>(std::max(1.0, std::round(gap_ / mean_size_)));
+    profile_sum_.assign(bins_, 0.0);
+    profile_count_.assign(bins_, 0.0);
+    list_ = VerletList(width_, params_.skin * mean_size_);
+    check_time_step();
+    impose_walls(0.0);
+    rebuild();
+    update_world();
+  }
+
+  void check_time_step() {
+    if constexpr (requires { law_.normal.kn; }) {
+      // lightest pair: the two lightest bulk particles (a wall partner counts as infinitely heavy)
+      double m1 = 0, m2 = 0;
+      for (std::size_t k = 0; k < n_; ++k) {
+        if (kind_[k] != sample::Kind::bulk) continue;
+        if (m1 == 0 || mass_[k] < m1) {
+          m2 = m1;
+          m1 = mass_[k];
+        } else if (m2 == 0 || mass_[k] < m2) {
+          m2 = mass_[k];
+        }
+      }
+      const double m_eff = m2 > 0 ? m1 * m2 / (m1 + m2) : m1;
+      if (!(m_eff > 0)) return;
+      t_contact_ = std::numbers::pi * std::sqrt(m_eff / law_.normal.kn);
+      const double steps = t_contact_ / params_.dt;
+      if (params_.check_time_step && steps < Integ::min_steps_per_contact) {
+        throw std::invalid_argument(
+            "run.dt = " + std::to_string(params_.dt) + " s gives only " + std::to_string(steps) +
+            " steps per contact of the stiffest, lightest pair (t_c = pi sqrt(m_eff/k_n) = " +
+            std::to_string(t_contact_) + " s); " + std::string(Integ::name) + " needs at least " +
+            std::to_string(Integ::min_steps_per_contact) + ": use run.dt <= " +
+            std::to_string(t_contact_ / Integ::min_steps_per_contact) + " s");
+      }
+    }
+  }
+
+  // ---- step parts ---------------------------------------------------------------------------
+  [[nodiscard]] NeighborInput neighbor_input() const noexcept {
+    const auto p = integ_.positions();
+    return {p.subspan(0, n_), p.subspan(n_, n_), p.subspan(2 * n_, n_), radius_, group_};
+  }
+
+  void impose_walls(double t) noexcept {
+    for (const std::uint32_t k : walls_idx_) {
+      const double v = kind_[k] == sample::Kind::top_wall ? walls_.top : walls_.bottom;
+      integ_.set(k, wall_x0_[k] + v * t, v);
+      integ_.set(n_ + k, integ_.position(n_ + k), 0.0);
+      integ_.set(2 * n_ + k, 0.0, 0.0);
+    }
+  }
+
+  void rebuild() {
+    pairs_before_.assign(list_.pairs().begin(), list_.pairs().end());
+    list_.build(neighbor_input());
+    carry_over<Record>(pairs_before_, records_, list_.pairs(), records_next_, Record{});
+    std::swap(records_, records_next_);
+  }
+
+  void update_world() noexcept {
+    for (std::size_t k = 0; k < n_; ++k) {
+      const double th = integ_.position(2 * n_ + k);
+      const double c = std::cos(th), s = std::sin(th);
+      const double x = integ_.position(k), y = integ_.position(n_ + k);
+      const geometry::Polygon& b = body_[k];
+      geometry::Polygon& w = world_[k];
+      w.clear();
+      Vec2 lo(x, y), hi(x, y);
+      for (const Vec2& v : b) {
+        const Vec2 p(x + c * v.x() - s * v.y(), y + s * v.x() + c * v.y());
+        w.push_back(p);
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      box_[k] = {lo, hi};
+    }
+  }
+
+  void compute_forces() {
+    std::fill(force_.begin(), force_.end(), 0.0);
+    std::fill(wall_force_.begin(), wall_force_.end(), 0.0);
+    stored_energy_ = 0;
+    n_contacts_ = n_sliding_ = n_bulk_bulk_ = 0;
+    const auto pairs = list_.pairs();
+    const double dt = params_.dt;
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const std::uint32_t i = pairs[p].i, j = pairs[p].j;
+      Record& rec = records_[p];
+      const double xi = integ_.position(i), yi = integ_.position(n_ + i);
+      const double dx = integ_.position(j) - xi;
+      const double shift = width_ * std::round(dx / width_);  // j's image is at x_j − shift
+      const geometry::Box& bi = box_[i];
+      const geometry::Box& bj = box_[j];
+      if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift || bj.lo.y() > bi.hi.y() ||
+          bi.lo.y() > bj.hi.y()) {
+        if (rec.active != 0) rec = Record{};
+        continue;
+      }
+      std::span<const Vec2> wj = world_[j].vertices();
+      if (shift != 0.0) {
+        image_.clear();
+        for (const Vec2& v : wj) image_.push_back({v.x() - shift, v.y()});
+        wj = image_.vertices();
+      }
+      const geometry::Overlap o = geometry::overlap(world_[i].vertices(), wj);
+      if (o.empty()) {
+        if (rec.active != 0) rec = Record{};
+        continue;
+      }
+      const Vec2 pos_i(xi, yi), pos_j(integ_.position(j) - shift, integ_.position(n_ + j));
+      if (o.has(geometry::OverlapFlag::a_in_b) || o.has(geometry::OverlapFlag::b_in_a)) {
+        throw SimulationError(SimulationError::Kind::containment, step_ + 1, {i, j},
+                              "step " + std::to_string(step_ + 1) + ": particle " +
+                                  std::to_string(o.has(geometry::OverlapFlag::a_in_b) ? i : j) + " lies inside particle " +
+                                  std::to_string(o.has(geometry::OverlapFlag::a_in_b) ? j : i) +
+                                  " (time step too large or stiffness too low)");
+      }
+      if (o.has(geometry::OverlapFlag::multiple_crossings)) ++multiple_crossings_;
+      Vec2 fallback_normal(rec.nx, rec.ny);
+      double fallback_length = rec.length;
+      if (rec.active == 0) {
+        const Vec2 d = pos_j - pos_i;
+        fallback_normal = d.norm() > 0 ? Vec2(d / d.norm()) : Vec2(1.0, 0.0);
+        fallback_length = 0.0;
+      }
+      const ContactGeometry g = contact_geometry(o, fallback_normal, fallback_length);
+      if (g.fallback) ++vanishing_lines_;
+      const BodyMotion mi{pos_i, {integ_.velocity(i), integ_.velocity(n_ + i)}, integ_.velocity(2 * n_ + i)};
+      const BodyMotion mj{pos_j, {integ_.velocity(j), integ_.velocity(n_ + j)}, integ_.velocity(2 * n_ + j)};
+      const double inv_sum = inv_mass_[i] + inv_mass_[j];
+      const double m_eff = inv_sum > 0 ? 1.0 / inv_sum : mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
+      const ContactInput in = contact_input(g, mi, mj, m_eff, dt);
+      const ContactResult<History> r = law_.evaluate(in, rec.history);
+      const PairLoads l = pair_loads(r, g, pos_i, pos_j);
+      force_[i] += l.force_i.x();
+      force_[n_ + i] += l.force_i.y();
+      force_[2 * n_ + i] += l.torque_i;
+      force_[j] -= l.force_i.x();
+      force_[n_ + j] -= l.force_i.y();
+      force_[2 * n_ + j] += l.torque_j;
+      // loads on the wall layers (forces of the other particles on each wall particle)
+      const bool wall_i = kind_[i] != sample::Kind::bulk, wall_j = kind_[j] != sample::Kind::bulk;
+      if (wall_i) add_wall_load(i, l.force_i);
+      if (wall_j) add_wall_load(j, -l.force_i);
+      if (!wall_i && !wall_j) ++n_bulk_bulk_;
+      rec.history = r.history;
+      rec.fn = r.fn;
+      rec.ft = r.ft;
+      rec.xi = r.xi;
+      rec.delta = in.delta;
+      rec.length = g.length;
+      rec.energy = r.energy;
+      rec.px = g.point.x();
+      rec.py = g.point.y();
+      rec.nx = g.normal.x();
+      rec.ny = g.normal.y();
+      rec.active = 1;
+      rec.sliding = r.sliding ? 1 : 0;
+      stored_energy_ += r.energy;
+      ++n_contacts_;
+      n_sliding_ += r.sliding ? 1U : 0U;
+    }
+    // accelerations (walls: inverse mass 0), and the finiteness check of the whole step
+    double check = 0;
+    for (std::size_t k = 0; k < n_; ++k) {
+      acc_[k] = force_[k] * inv_mass_[k];
+      acc_[n_ + k] = force_[n_ + k] * inv_mass_[k];
+      acc_[2 * n_ + k] = force_[2 * n_ + k] * inv_inertia_[k];
+      check += acc_[k] + acc_[n_ + k] + acc_[2 * n_ + k] + integ_.position(k) + integ_.position(n_ + k) +
+               integ_.position(2 * n_ + k) + integ_.velocity(k) + integ_.velocity(n_ + k) + integ_.velocity(2 * n_ + k);
+    }
+    if (!std::isfinite(check)) report_non_finite();
+  }
+
+  void add_wall_load(std::uint32_t w, const Vec2& f) noexcept {
+    const std::size_t slot = kind_[w] == sample::Kind::top_wall ? 2 : 0;
+    wall_force_[slot] += f.x();
+    wall_force_[slot + 1] += f.y();
+  }
+
+  [[noreturn]] void report_non_finite() const {
+    std::vector<std::uint32_t> bad;
+    for (std::size_t k = 0; k < n_; ++k) {
+      bool ok = true;
+      for (std::size_t d = 0; d < 3; ++d) {
+        const std::size_t q = d * n_ + k;
+        ok = ok && std::isfinite(force_[q]) && std::isfinite(integ_.position(q)) && std::isfinite(integ_.velocity(q));
+      }
+      if (!ok) bad.push_back(static_cast<std::uint32_t>(k));
+    }
+    std::string list;
+    for (std::size_t q = 0; q < bad.size() && q < 10; ++q) list += (q ? ", " : "") + std::to_string(bad[q]);
+    if (bad.size() > 10) list += ", ...";
+    throw SimulationError(SimulationError::Kind::non_finite, step_ + 1, bad,
+                          "step " + std::to_string(step_ + 1) + ": non-finite position, velocity or force of particle(s) " +
+                              list);
+  }
+
+  [[nodiscard]] double affine_velocity(double y) const noexcept {
+    return walls_.bottom + (walls_.top - walls_.bottom) * (y - y_bottom_) / gap_;
+  }
+  [[nodiscard]] std::size_t bin_of(double y) const noexcept {
+    const double u = (y - y_bottom_) / gap_ * static_cast<double>(bins_);
+    if (!(u > 0)) return 0;
+    return std::min(static_cast<std::size_t>(u), bins_ - 1);
+  }
+  [[nodiscard]] double profile_mean(double y) const noexcept {
+    const std::size_t b = bin_of(y);
+    return profile_count_[b] > 0 ? profile_sum_[b] / profile_count_[b] : 0.0;
+  }
+
+  SimulationParameters params_;
+  Law law_;
+  std::size_t n_;
+  std::size_t n_checked_ = 0;
+  double width_;
+  Integ integ_;
+  VerletList list_;
+  std::vector<double> mass_, inertia_, inv_mass_, inv_inertia_, radius_;
+  std::vector<sample::Kind> kind_;
+  std::vector<std::uint8_t> group_;
+  std::vector<geometry::Polygon> body_, world_;
+  std::vector<geometry::Box> box_;
+  geometry::Polygon image_;
+  std::vector<std::uint32_t> walls_idx_;
+  std::vector<double> wall_x0_;
+  std::size_t n_bulk_ = 0;
+  double mean_size_ = 0, y_bottom_ = 0, y_top_ = 0, gap_ = 0, t_contact_ = 0;
+  WallVelocities walls_;
+  std::vector<double> force_, acc_;
+  std::vector<Record> records_, records_next_;
+  std::vector<NeighborPair> pairs_before_;
+  std::uint64_t step_ = 0;
+  std::vector<double> wall_force_;  // bottom fx, fy, top fx, fy: forces of the bulk on the walls
+  double stored_energy_ = 0;
+  std::uint32_t n_contacts_ = 0, n_sliding_ = 0, n_bulk_bulk_ = 0;
+  std::uint64_t multiple_crossings_ = 0, vanishing_lines_ = 0;
+  std::size_t bins_ = 1;
+  std::vector<double> profile_sum_, profile_count_;
+  std::uint64_t profile_samples_ = 0;
+};
+
+extern template class Simulation<DefaultLaw, Gear5>;
+extern template class Simulation<DefaultLaw, VelocityVerlet>;
+
+}  // namespace gouge

@@ -1,0 +1,308 @@
+// The simulation against analytic results: collisions, δ, Coulomb plateau, conservation laws,
+// guards, determinism and exact checkpoints.
+#include <gouge/sample/sample.hpp>
+#include <gouge/sim/archive.hpp>
+#include <gouge/sim/simulation.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <random>
+#include <vector>
+
+using gouge::Vec2;
+using gouge::sample::Kind;
+using gouge::sample::Sample;
+
+namespace {
+
+gouge::geometry::Polygon rectangle(double cx, double cy, double w, double h) {
+  gouge::geometry::Polygon p;
+  p.push_back({cx - w / 2, cy - h / 2});
+  p.push_back({cx + w / 2, cy - h / 2});
+  p.push_back({cx + w / 2, cy + h / 2});
+  p.push_back({cx - w / 2, cy + h / 2});
+  return p;
+}
+
+/// A square of side a centred at c, turned by 45°: a vertex points along ±x and ±y.
+gouge::geometry::Polygon diamond(double cx, double cy, double a) {
+  const double r = a / std::sqrt(2.0);
+  gouge::geometry::Polygon p;
+  p.push_back({cx, cy - r});
+  p.push_back({cx + r, cy});
+  p.push_back({cx, cy + r});
+  p.push_back({cx - r, cy});
+  return p;
+}
+
+/// Bit pattern hash (FNV-1a) of positions, velocities and spins.
+template <class S>
+std::uint64_t trajectory_hash(const S& sim, std::uint64_t h = 1469598103934665603ULL) {
+  auto mix = [&](double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof v);
+    for (int b = 0; b < 8; ++b) {
+      h ^= (bits >> (8 * b)) & 0xFFU;
+      h *= 1099511628211ULL;
+    }
+  };
+  for (std::size_t k = 0; k < sim.size(); ++k) {
+    mix(sim.position(k).x());
+    mix(sim.position(k).y());
+    mix(sim.rotation(k));
+    mix(sim.velocity(k).x());
+    mix(sim.velocity(k).y());
+    mix(sim.angular_velocity(k));
+  }
+  return h;
+}
+
+/// Restitution of the linear spring-dashpot collision whose total force is clipped at zero:
+/// the contact ends (force zero) when k δ + m ν δ' = 0, before δ = 0, so ε exceeds
+/// exp(−πν/√(4ω0² − ν²)) for strong damping.
+double clipped_restitution(double eps) {
+  const double nu = gouge::damping_rate_from_restitution(eps, 1.0, 1.0);  // units ω0 = 1
+  const double a = 0.5 * nu, wd = std::sqrt(1.0 - a * a);
+  // δ(t) ∝ e^{−at} sin(ω_d t); clip when δ + ν δ' = 0: tan(ω_d t) = −ν ω_d/(1 − ν a)
+  const double phase = std::numbers::pi - std::atan(nu * wd / (1.0 - nu * a));
+  const double t = phase / wd;
+  return -std::exp(-a * t) * (std::cos(phase) - a / wd * std::sin(phase));
+}
+
+struct Collision {
+  double restitution;
+  double duration;
+};
+
+/// Head-on collision of a 1 × 1 square with a 1.25 × 0.8 rectangle (same mass) along x.
+template <class Integ>
+Collision collide(double eps, double dt) {
+  Sample s;
+  s.width = 40.0;
+  s.height = 4.0;
+  s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0)); s.cells.push_back(rectangle(11.2, 2.0, 1.25, 0.8));
+  s.kinds = {Kind::bulk, Kind::bulk};
+  gouge::SimulationParameters p;
+  p.dt = dt;
+  p.material.restitution_n = eps;
+  p.material.friction = 0.5;
+  gouge::Simulation<gouge::DefaultLaw, Integ> sim(s, p);
+  const double v0 = 0.1;
+  sim.set_velocity(0, {v0, 0.0}, 0.0);
+  sim.set_velocity(1, {-v0, 0.0}, 0.0);
+  std::uint64_t first = 0, last = 0;
+  for (int step = 0; step < 100000 && (first == 0 || last == 0); ++step) {
+    sim.step();
+    const bool touching = sim.observe().contacts > 0;
+    if (touching && first == 0) first = sim.steps();
+    if (!touching && first != 0) last = sim.steps();
+  }
+  REQUIRE(last > first);
+  const double v_rel = sim.velocity(1).x() - sim.velocity(0).x();
+  return {v_rel / (2 * v0), static_cast<double>(last - first) * dt};
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("face-to-face collision: duration pi sqrt(m_eff/kn), restitution as configured",
+                   "[sim][collision]", gouge::Gear5, gouge::VelocityVerlet) {
+  const double m_eff = 0.5 * 10.0 * 1.0;  // two 1 m² bodies, ρ = 10 kg/m²
+  const double t_c = std::numbers::pi * std::sqrt(m_eff / 400.0);
+  const double dt = 0.001;  // 351 steps per contact: counting steps is accurate to 0.3%
+  SECTION("no damping: elastic") {
+    const Collision c = collide<TestType>(1.0, dt);
+    CHECK(c.restitution == Approx(1.0).epsilon(0.01));
+    CHECK(c.duration == Approx(t_c).epsilon(0.01));
+  }
+  SECTION("damped: the configured restitution") {
+    for (const double eps : {0.9875, 0.9, 0.7, 0.5}) {
+      const Collision c = collide<TestType>(eps, dt);
+      INFO("configured eps_n = " << eps << ", clipped theory " << clipped_restitution(eps));
+      CHECK(c.restitution == Approx(clipped_restitution(eps)).epsilon(0.002));
+      if (eps >= 0.9) CHECK(c.restitution == Approx(eps).epsilon(0.01));
+    }
+  }
+}
+
+TEST_CASE("delta = depth for a flat contact and depth/2 for a vertex contact", "[sim][delta]") {
+  for (const double d : {0.01, 0.03, 0.1}) {
+    Sample s;
+    s.width = 40.0;
+    s.height = 4.0;
+    s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0)); s.cells.push_back(rectangle(10.5 + 0.5 * 1.25 - d, 2.0, 1.25, 0.8)); s.cells.push_back(diamond(20.0, 2.0, 1.0)); s.cells.push_back(rectangle(20.0 + 1.0 / std::sqrt(2.0) + 0.5 - d, 2.0, 1.0, 2.0));
+    s.kinds = {Kind::bulk, Kind::bulk, Kind::bulk, Kind::bulk};
+    gouge::Simulation<> sim(s, {});
+    sim.step();  // at rest: the first force evaluation sees the initial overlaps
+    int seen = 0;
+    sim.for_each_contact([&](const gouge::ContactView& c) {
+      ++seen;
+      if (c.i == 0) {
+        CHECK(c.j == 1);
+        CHECK(c.delta == Approx(d).epsilon(1e-6));
+        CHECK(c.normal.x() == Approx(1.0));
+        CHECK(c.fn == Approx(-400.0 * d).epsilon(1e-6));
+      } else {
+        CHECK(c.i == 2);
+        CHECK(c.delta == Approx(d / 2).epsilon(1e-6));  // a vertex contact is half as stiff
+      }
+    });
+    CHECK(seen == 2);
+  }
+}
+
+TEST_CASE("block dragged over a fixed layer: tangential force plateaus at mu F_n, xi held",
+          "[sim][friction]") {
+  // The block is the top wall: driven horizontally at constant height, pressed 2 cm into a slab
+  // that is the fixed bottom wall. One contact, F_n = k_n δ constant.
+  for (const double mu : {0.5, 0.2}) {
+    Sample s;
+    s.width = 40.0;
+    s.height = 3.0;
+    s.cells.push_back(rectangle(10.0, 0.5, 16.0, 1.0)); s.cells.push_back(rectangle(5.0, 1.48, 1.0, 1.0));
+    s.kinds = {Kind::bottom_wall, Kind::top_wall};
+    gouge::SimulationParameters p;
+    p.material.friction = mu;
+    p.wall_mode = gouge::WallMode::bottom_fixed;
+    p.shear_rate = 0.01 / 0.98;  // top wall at 1 cm/s (gap 0.98 m)
+    gouge::Simulation<> sim(s, p);
+    double xi_slide = 0;
+    int sliding_steps = 0;
+    for (int step = 0; step < 2000; ++step) {
+      sim.step();
+      const auto o = sim.observe();
+      REQUIRE(o.contacts == 1);
+      CHECK(o.normal_force_top == Approx(400.0 * 0.02).epsilon(1e-9));
+      sim.for_each_contact([&](const gouge::ContactView& c) {
+        if (c.sliding) {
+          if (sliding_steps++ == 0) xi_slide = c.xi;
+          CHECK(c.xi == xi_slide);                                       // held
+          CHECK(o.shear_force_top == Approx(mu * o.normal_force_top).epsilon(0.01));
+        } else {
+          CHECK(std::abs(c.ft) <= mu * std::abs(c.fn) * (1 + 1e-12));
+        }
+      });
+    }
+    CHECK(sliding_steps > 1000);  // the spring loads in μ F_n/(k_t v) ≈ 60-150 steps
+  }
+}
+
+TEST_CASE("momentum is conserved in a periodic box without walls", "[sim][conservation]") {
+  gouge::sample::SampleOptions so;
+  so.nx = 8;
+  so.ny = 5;
+  so.seed = 3;
+  Sample s = gouge::sample::generate(so);
+  for (auto& k : s.kinds) k = Kind::bulk;
+  gouge::SimulationParameters p;
+  p.material.restitution_n = 0.9;
+  gouge::Simulation<> sim(s, p);
+  std::mt19937_64 rng(11);
+  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
+  Vec2 p0 = Vec2::Zero();
+  for (std::size_t k = 0; k < sim.size(); ++k) {
+    sim.set_velocity(k, {0.2 * u(), 0.2 * u()}, 0.2 * u());
+    p0 += sim.mass(k) * sim.velocity(k);
+  }
+  double p_scale = 0;
+  for (std::size_t k = 0; k < sim.size(); ++k) p_scale += sim.mass(k) * sim.velocity(k).norm();
+  std::uint32_t max_contacts = 0;
+  for (int step = 0; step < 1500; ++step) {
+    sim.step();
+    Vec2 pm = Vec2::Zero(), f = Vec2::Zero();
+    for (std::size_t k = 0; k < sim.size(); ++k) {
+      pm += sim.mass(k) * sim.velocity(k);
+      f += sim.force(k);
+    }
+    max_contacts = std::max(max_contacts, sim.observe().contacts);
+    REQUIRE((pm - p0).norm() < 1e-12 * p_scale);
+    REQUIRE(f.norm() < 1e-12 * 400.0);  // Newton's third law, summed over all contacts
+  }
+  CHECK(max_contacts > 40);  // the particles did collide
+}
+
+TEST_CASE("time-step guard says which dt would do", "[sim][guard]") {
+  const Sample s = gouge::sample::generate({});
+  gouge::SimulationParameters p;
+  p.dt = 0.05;  // ~7 steps per contact of the lightest pair
+  CHECK_THROWS_WITH((gouge::Simulation<>(s, p)), Catch::Contains("use run.dt <="));
+  const gouge::Simulation<gouge::DefaultLaw, gouge::VelocityVerlet> verlet(s, p);  // Verlet is stable here
+  CHECK(verlet.shortest_contact_duration() / p.dt > gouge::VelocityVerlet::min_steps_per_contact);
+  p.dt = 0.005;
+  const gouge::Simulation<> gear(s, p);
+  CHECK(gear.shortest_contact_duration() / p.dt > 10.0);
+}
+
+TEST_CASE("NaN and containment stop the step with the particle ids", "[sim][guard]") {
+  Sample s;
+  s.width = 40.0;
+  s.height = 4.0;
+  s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0)); s.cells.push_back(rectangle(12.0, 2.0, 1.0, 1.0)); s.cells.push_back(rectangle(20.0, 2.0, 2.0, 2.0)); s.cells.push_back(rectangle(20.0, 2.0, 0.5, 0.5));
+  s.kinds = {Kind::bulk, Kind::bulk, Kind::bulk, Kind::bulk};
+  {
+    gouge::Simulation<> sim(s, {});
+    try {
+      sim.step();
+      FAIL("containment not detected");
+    } catch (const gouge::SimulationError& e) {
+      CHECK(e.kind() == gouge::SimulationError::Kind::containment);
+      CHECK(e.step() == 1);
+      CHECK(e.particles() == std::vector<std::uint32_t>{2, 3});
+      CHECK_THAT(e.what(), Catch::Contains("inside"));
+    }
+  }
+  s.cells.resize(2);
+  s.kinds.resize(2);
+  gouge::Simulation<> sim(s, {});
+  sim.run(3);
+  sim.set_velocity(1, {std::nan(""), 0.0}, 0.0);
+  try {
+    sim.step();
+    FAIL("NaN not detected");
+  } catch (const gouge::SimulationError& e) {
+    CHECK(e.kind() == gouge::SimulationError::Kind::non_finite);
+    CHECK(e.step() == 4);
+    CHECK(e.particles() == std::vector<std::uint32_t>{1});
+  }
+}
+
+TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no NaN", "[sim][shear]",
+                   gouge::Gear5, gouge::VelocityVerlet) {
+  const Sample s = gouge::sample::generate({});
+  gouge::SimulationParameters p;
+  p.shear_rate = 1e-3;  // fast, to see contacts change within a short test
+  using Sim = gouge::Simulation<gouge::DefaultLaw, TestType>;
+  Sim a(s, p), b(s, p);
+  a.run(600);
+  b.run(600);
+  CHECK(trajectory_hash(a) == trajectory_hash(b));
+
+  // checkpoint after 600 steps, restore into a fresh simulation, continue both
+  gouge::MemoryWriter w;
+  a.serialize(w);
+  Sim c(s, p);
+  gouge::MemoryReader r(w.bytes());
+  c.serialize(r);
+  CHECK(r.done());
+  a.run(400);
+  c.run(400);
+  CHECK(trajectory_hash(a) == trajectory_hash(c));
+  CHECK(a.observe().stored_energy == c.observe().stored_energy);
+  const auto o = a.observe();
+  CHECK(o.contacts > a.bulk_count());  // the packed tiling is in contact everywhere
+  CHECK(std::isfinite(o.kinetic));
+  CHECK(o.shear_force > 0.0);
+  CHECK(o.normal_force > 0.0);
+  CHECK(o.multiple_crossings >= 0);
+
+  // a checkpoint of another sample is refused
+  gouge::sample::SampleOptions small;
+  small.nx = 8;
+  small.ny = 8;
+  Sim d(gouge::sample::generate(small), p);
+  gouge::MemoryReader r2(w.bytes());
+  CHECK_THROWS_WITH(d.serialize(r2), Catch::Contains("does not fit"));
+}
