@@ -1,1 +1,1 @@
-target_sources(gouge_core PRIVATE polygon.cpp)
+target_sources(gouge_core PRIVATE polygon.cpp overlap.cpp)

@@ -29,6 +29,9 @@ class ConvexPolygon {
 
  public:
   static constexpr int capacity = Capacity;
+  using value_type = Vec2;             ///< element type (for generic range code, e.g. Boost.Range)
+  using iterator = Vec2*;              ///< mutable vertex iterator
+  using const_iterator = const Vec2*;  ///< vertex iterator
 
   ConvexPolygon() = default;
 
@@ -63,7 +66,8 @@ class ConvexPolygon {
   [[nodiscard]] std::span<const Vec2> vertices() const noexcept {
     return {v_.data(), static_cast<std::size_t>(n_)};
   }
-  operator std::span<const Vec2>() const noexcept { return vertices(); }  // NOLINT: implicit on purpose
+  // No conversion operator: a ConvexPolygon is a contiguous sized range, so std::span<const Vec2>
+  // converts from it implicitly (a conversion operator as well makes g++ warn under -Wconversion).
 
  private:
   std::array<Vec2, static_cast<std::size_t>(Capacity)> v_{};

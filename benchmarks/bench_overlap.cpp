@@ -1,0 +1,104 @@
+// overlap() against Boost.Geometry (intersection polygon, and the boundary crossing points) for
+// 4, 6 and 8 vertices, face-to-face and random contacts. Each benchmark cycles through 1024
+// pre-built overlapping pairs so that branch prediction cannot learn one configuration.
+#define BOOST_GEOMETRY_NO_ROBUSTNESS
+#include "../tests/geometry/pairs.hpp"
+
+#include <gouge/geometry/boost_registration.hpp>
+#include <gouge/geometry/overlap.hpp>
+
+#include <benchmark/benchmark.h>
+#include <boost/geometry.hpp>
+
+#include <vector>
+
+namespace {
+
+namespace bg = boost::geometry;
+using gouge::Vec2;
+using gouge::geometry::Polygon;
+namespace gt = gouge::testing;
+
+struct Pair {
+  Polygon a, b;
+};
+
+// Face contacts: regular-ish polygons, depth 1-5 % of the size, slid by up to a third of the edge.
+// Random contacts: random convex polygons with centres 0.6-1.6 radii apart in a random direction.
+std::vector<Pair> make_pairs(int n, bool face) {
+  std::mt19937_64 rng(12345U + static_cast<unsigned>(n) * 2U + (face ? 1U : 0U));
+  std::vector<Pair> pairs;
+  while (pairs.size() < 1024) {
+    Polygon a = gt::random_convex(rng, n), b = gt::random_convex(rng, n);
+    if (face) {
+      b = gt::face_contact(a, gt::uniform_int(rng, 0, n - 1), b, gt::uniform_int(rng, 0, n - 1),
+                           gt::uniform(rng, 0.01, 0.05), gt::uniform(rng, -0.3, 0.3));
+    } else {
+      const double phi = gt::uniform(rng, 0, 6.283185307179586), r = gt::uniform(rng, 0.6, 1.6);
+      b = gt::moved(b, 0, Vec2(r * std::cos(phi), r * std::sin(phi)));
+    }
+    if (!gouge::geometry::overlap(a, b).empty()) pairs.push_back({a, b});
+  }
+  return pairs;
+}
+
+void bm_overlap(benchmark::State& state, bool face) {
+  const auto pairs = make_pairs(static_cast<int>(state.range(0)), face);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Pair& p = pairs[k++ & 1023U];
+    benchmark::DoNotOptimize(gouge::geometry::overlap(p.a, p.b));
+  }
+}
+
+void bm_boost_area(benchmark::State& state, bool face) {
+  const auto pairs = make_pairs(static_cast<int>(state.range(0)), face);
+  using BPolygon = bg::model::polygon<Vec2, false, false>;
+  std::vector<BPolygon> out;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Pair& p = pairs[k++ & 1023U];
+    out.clear();
+    bg::intersection(p.a, p.b, out);
+    double area = 0;
+    Vec2 c = Vec2::Zero();
+    for (const auto& q : out) {
+      area += bg::area(q);
+      bg::centroid(q, c);
+    }
+    benchmark::DoNotOptimize(area);
+    benchmark::DoNotOptimize(c);
+  }
+}
+
+void bm_boost_crossings(benchmark::State& state, bool face) {
+  const auto pairs = make_pairs(static_cast<int>(state.range(0)), face);
+  using Line = bg::model::linestring<Vec2>;
+  const auto closed = [](const Polygon& p) {
+    Line l(p.begin(), p.end());
+    l.push_back(p[0]);
+    return l;
+  };
+  std::vector<Line> la, lb;
+  for (const Pair& p : pairs) {
+    la.push_back(closed(p.a));
+    lb.push_back(closed(p.b));
+  }
+  std::vector<Vec2> points;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 1023U;
+    points.clear();
+    bg::intersection(la[i], lb[i], points);
+    benchmark::DoNotOptimize(points.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(bm_overlap, face, true)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_overlap, random, false)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_boost_area, face, true)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_boost_area, random, false)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_boost_crossings, face, true)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_boost_crossings, random, false)->Arg(4)->Arg(6)->Arg(8);

@@ -1,0 +1,5 @@
+# Geometry kernel: overlap() against Boost.Geometry (docs/performance.md, "Geometry kernel").
+gouge_add_benchmark(bench_overlap SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_overlap.cpp LIBS gouge::core)
+# Boost.Geometry's overlay copies Eigen points that g++ cannot prove initialised (a false positive
+# inside the oracle's headers, not in gouge's code).
+target_compile_options(bench_overlap PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

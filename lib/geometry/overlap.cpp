@@ -1,0 +1,253 @@
+#include <gouge/geometry/box.hpp>
+#include <gouge/geometry/overlap.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gouge::geometry {
+namespace {
+
+constexpr std::size_t cap = static_cast<std::size_t>(default_capacity);
+constexpr int ring_cap = max_overlap_vertices;
+
+constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::uint32_t>(f); }
+
+// The polygon being clipped, in coordinates relative to a local origin, stored as separate x and y
+// arrays so that the distance loops vectorise. on_a[k] tells whether the edge from vertex k to
+// vertex k + 1 lies on a's boundary (1) or on an edge line of b (0): a vertex where this changes
+// from 1 to 0 is a P_out, from 0 to 1 a P_in. lo, hi: the bounding box of the vertices.
+struct Ring {
+  std::array<double, ring_cap> x, y;
+  std::array<unsigned char, ring_cap> on_a;
+  int n = 0;
+  Vec2 lo, hi;
+
+  void bound() noexcept {
+    lo = hi = Vec2(x[0], y[0]);
+    for (std::size_t k = 1; k < static_cast<std::size_t>(n); ++k) {
+      lo = lo.cwiseMin(Vec2(x[k], y[k]));
+      hi = hi.cwiseMax(Vec2(x[k], y[k]));
+    }
+  }
+};
+
+// An edge line of b: the point s, the direction e and the on-the-line tolerance of the distance
+// measure d(p) = cross(e, p − s), which is positive on b's side.
+struct Line {
+  Vec2 s;
+  Vec2 e;
+  double tol;
+};
+
+Line edge_line(const std::array<Vec2, cap>& pb, std::size_t m, std::size_t j, double tol) noexcept {
+  const Vec2 e = pb[j + 1 == m ? 0 : j + 1] - pb[j];
+  return {pb[j], e, tol * (std::abs(e.x()) + std::abs(e.y()))};
+}
+
+// True when the box [lo, hi] lies strictly on b's side of the line: then so does the ring.
+bool box_inside(const Line& l, const Vec2& lo, const Vec2& hi) noexcept {
+  const double x = l.e.y() >= 0 ? hi.x() : lo.x(), y = l.e.x() >= 0 ? lo.y() : hi.y();
+  return l.e.x() * (y - l.s.y()) - l.e.y() * (x - l.s.x()) > l.tol;
+}
+
+// The ring's distances from a line and how many vertices are inside (d > tol) and outside.
+struct Side {
+  std::array<double, ring_cap> d;
+  int in, out;
+};
+
+void side(const Ring& r, const Line& l, Side& sd) noexcept {
+  int in = 0, out = 0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(r.n); ++k) {
+    const double d = l.e.x() * (r.y[k] - l.s.y()) - l.e.y() * (r.x[k] - l.s.x());
+    sd.d[k] = d;
+    in += d > l.tol ? 1 : 0;
+    out += d < -l.tol ? 1 : 0;
+  }
+  sd.in = in;
+  sd.out = out;
+}
+
+// True when two consecutive ring vertices lie on the line (an edge on b's edge line).
+bool has_collinear_edge(const Ring& r, const Side& sd, double tol) noexcept {
+  for (int k = 0; k < r.n; ++k) {
+    const auto ku = static_cast<std::size_t>(k), kn = static_cast<std::size_t>(k + 1 == r.n ? 0 : k + 1);
+    if (std::abs(sd.d[ku]) <= tol && std::abs(sd.d[kn]) <= tol) return true;
+  }
+  return false;
+}
+
+// Clips `in` by b's side of a line, given the vertices' distances, into `out`. Returns false if
+// out would overflow (possible only for non-convex input).
+bool clip(const Ring& in, const Side& sd, double tol, Ring& out, bool& collinear) noexcept {
+  int w = 0;
+  const auto emit = [&](double x, double y, unsigned char on_a) {
+    if (w == ring_cap) return false;
+    const auto wu = static_cast<std::size_t>(w++);
+    out.x[wu] = x;
+    out.y[wu] = y;
+    out.on_a[wu] = on_a;
+    return true;
+  };
+  for (int k = 0; k < in.n; ++k) {
+    const auto ku = static_cast<std::size_t>(k), kn = static_cast<std::size_t>(k + 1 == in.n ? 0 : k + 1);
+    const double dc = sd.d[ku], dn = sd.d[kn];
+    const bool next_out = dn < -tol;
+    const auto crossing = [&](unsigned char on_a) {
+      const double t = dc / (dc - dn);
+      return emit(in.x[ku] + t * (in.x[kn] - in.x[ku]), in.y[ku] + t * (in.y[kn] - in.y[ku]), on_a);
+    };
+    if (dc > tol) {  // inside: keep it; leaving? add the crossing, from which the edge follows b
+      if (!emit(in.x[ku], in.y[ku], in.on_a[ku])) return false;
+      if (next_out && !crossing(0)) return false;
+    } else if (dc >= -tol) {  // on the line: keep it; the edge follows b if the next is outside
+      collinear = collinear || dn <= tol;
+      if (!emit(in.x[ku], in.y[ku], next_out ? 0 : in.on_a[ku])) return false;
+    } else if (dn > tol) {  // outside, next inside: the crossing, continuing along the old edge
+      if (!crossing(in.on_a[ku])) return false;
+    }
+  }
+  out.n = w;
+  out.bound();
+  return true;
+}
+
+template <bool WithRegion>
+Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion* region) noexcept {
+  Overlap r;
+  if constexpr (WithRegion) region->clear();
+  const std::size_t n = a.size(), m = b.size();
+  if (n < 3 || m < 3 || n > cap || m > cap) {
+    r.flags = bit(OverlapFlag::bad_input);
+    return r;
+  }
+  double sum = 0;  // non-finite if any coordinate is (or the coordinates are absurdly large)
+  for (const Vec2& v : a) sum += v.x() + v.y();
+  for (const Vec2& v : b) sum += v.x() + v.y();
+  const Box ba = bounding_box(a), bb = bounding_box(b);
+  const double size = std::max(ba.extent(), bb.extent());
+  if (!std::isfinite(sum) || !(size >= 1e-150 && size <= 1e150)) {
+    r.flags = bit(OverlapFlag::bad_input);
+    return r;
+  }
+  const double tol = overlap_tolerance * size;
+  if (!boxes_overlap(ba, bb, tol)) return r;
+
+  // Work relative to the centre of the boxes' intersection, so that round-off scales with the
+  // overlap, not with the distance from the world origin.
+  const Vec2 o = 0.5 * (ba.lo.cwiseMax(bb.lo) + ba.hi.cwiseMin(bb.hi));
+  std::array<Vec2, cap> pb;
+  for (std::size_t j = 0; j < m; ++j) pb[j] = b[j] - o;
+  Ring r0, r1;
+  for (std::size_t i = 0; i < n; ++i) {
+    r0.x[i] = a[i].x() - o.x();
+    r0.y[i] = a[i].y() - o.y();
+    r0.on_a[i] = 1;
+  }
+  r0.n = static_cast<int>(n);
+  r0.lo = ba.lo - o;
+  r0.hi = ba.hi - o;
+
+  // Clip a by the half-planes of b's edges. An edge with the ring strictly outside is a separating
+  // axis; one with the ring outside or on it means touching; one with the ring's bounding box or
+  // all its vertices inside is skipped.
+  Ring* cur = &r0;
+  Ring* next = &r1;
+  Side sd;
+  bool collinear = false;
+  // Start with the edge of b that faces a most directly (largest cosine between its outward
+  // normal and the direction from b's box centre to a's): in a face contact that is the face, and
+  // clipping by it first leaves a small ring for the other edges.
+  const Vec2 u = 0.5 * (ba.lo + ba.hi - bb.lo - bb.hi);
+  std::size_t first = 0;
+  double best_s = -1, best_q = 1;  // the best cosine² is best_s² / best_q, for best_s > 0
+  for (std::size_t j = 0; j < m; ++j) {
+    const Vec2 e = pb[j + 1 == m ? 0 : j + 1] - pb[j];
+    const double s = e.y() * u.x() - e.x() * u.y(), q = e.squaredNorm();
+    if (s > 0 && (best_s < 0 || s * s * best_q > best_s * best_s * q)) {
+      first = j;
+      best_s = s;
+      best_q = q;
+    }
+  }
+  for (std::size_t jj = 0; jj < m; ++jj) {
+    const std::size_t j = first + jj < m ? first + jj : first + jj - m;
+    const Line l = edge_line(pb, m, j, tol);
+    if (box_inside(l, cur->lo, cur->hi)) continue;
+    side(*cur, l, sd);
+    if (sd.out == 0) {  // nothing to cut; on the line?
+      collinear = collinear || (sd.in < cur->n && has_collinear_edge(*cur, sd, l.tol));
+      continue;
+    }
+    if (sd.in == 0) {
+      if (sd.out == cur->n) return r;  // all strictly outside: a separating axis
+      Vec2 c = Vec2::Zero();  // touching: report the common points' mean
+      for (std::size_t k = 0; k < static_cast<std::size_t>(cur->n); ++k) {
+        if (sd.d[k] >= -l.tol) c += Vec2(cur->x[k], cur->y[k]);
+      }
+      r.centroid = c / (cur->n - sd.out) + o;
+      r.flags |= bit(OverlapFlag::touching);
+      if (collinear || has_collinear_edge(*cur, sd, l.tol)) r.flags |= bit(OverlapFlag::collinear);
+      return r;
+    }
+    if (!clip(*cur, sd, l.tol, *next, collinear)) {
+      r.flags = bit(OverlapFlag::bad_input);
+      return r;
+    }
+    std::swap(cur, next);
+  }
+  if (collinear) r.flags |= bit(OverlapFlag::collinear);
+
+  // Area, centroid and crossings in one pass.
+  const int k_n = cur->n;
+  double a2 = 0;
+  Vec2 mom = Vec2::Zero(), mean = Vec2::Zero(), s = Vec2::Zero();
+  bool any_a = false, any_b = false;
+  for (int k = 0; k < k_n; ++k) {
+    const auto ku = static_cast<std::size_t>(k), kn = static_cast<std::size_t>(k + 1 == k_n ? 0 : k + 1);
+    const Vec2 p(cur->x[ku], cur->y[ku]), q(cur->x[kn], cur->y[kn]);
+    const double c = cross(p, q);
+    a2 += c;
+    mom += c * (p + q);
+    mean += p;
+    const bool now = cur->on_a[ku] != 0, before = cur->on_a[k == 0 ? static_cast<std::size_t>(k_n - 1) : ku - 1] != 0;
+    any_a = any_a || now;
+    any_b = any_b || !now;
+    if (now != before) {  // before on a, now on b: a leaves b here (P_out)
+      s += before ? p : Vec2(-p);
+      if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + o, before};
+    }
+    if constexpr (WithRegion) region->push_back(p + o);
+  }
+  if (r.n_crossings > 2) r.flags |= bit(OverlapFlag::multiple_crossings);
+  r.line = s;
+  r.length = s.norm();
+  if (!(0.5 * a2 > tol * size)) {
+    r.centroid = mean / static_cast<double>(k_n) + o;
+    r.flags |= bit(OverlapFlag::touching);
+    return r;
+  }
+  r.area = 0.5 * a2;
+  r.centroid = mom / (3 * a2) + o;
+  if (r.area <= sliver_area * size * size) r.flags |= bit(OverlapFlag::sliver);
+  if (!any_b) r.flags |= bit(OverlapFlag::a_in_b);
+  if (!any_a) r.flags |= bit(OverlapFlag::b_in_a);
+  if (r.length > vanishing_line_length * size) {
+    r.normal = Vec2(s.y(), -s.x()) / r.length;
+  } else {
+    r.flags |= bit(OverlapFlag::vanishing_line);
+  }
+  return r;
+}
+
+}  // namespace
+
+Overlap overlap(std::span<const Vec2> a, std::span<const Vec2> b) noexcept {
+  return compute<false>(a, b, nullptr);
+}
+
+Overlap overlap(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion& region) noexcept {
+  return compute<true>(a, b, &region);
+}
+
+}  // namespace gouge::geometry
