@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -322,14 +323,32 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     return row[b.size()];
 }
 
-/// "unknown key; did you mean ...?" with the nearest known key (full name or last part).
+/// Names of the paper's symbols that users type instead of our keys.
+constexpr std::array<std::pair<std::string_view, std::string_view>, 8> aliases{{{"mu", "material.friction"},
+                                                                                 {"rho", "material.density"},
+                                                                                 {"k_n", "material.kn"},
+                                                                                 {"epsilon_n", "material.restitution_n"},
+                                                                                 {"eps_n", "material.restitution_n"},
+                                                                                 {"gamma_dot", "run.shear_rate"},
+                                                                                 {"timestep", "run.dt"},
+                                                                                 {"gamma", "run.strain"}}};
+
+/// "unknown key; did you mean ...?" with the nearest known key: an alias of a paper symbol, or
+/// the smallest edit distance on the full name or on the key alone (one more across tables).
 std::string unknown_key_message(std::string_view name) {
-    const std::string_view leaf = name.substr(name.find('.') == std::string_view::npos ? 0 : name.find('.') + 1);
+    const auto dot = name.find('.');
+    const std::string_view table = dot == std::string_view::npos ? std::string_view{} : name.substr(0, dot);
+    const std::string_view leaf = dot == std::string_view::npos ? name : name.substr(dot + 1);
+    for (const auto& [alias, key] : aliases) {
+        if (leaf == alias) return fmt::format("unknown key; did you mean \"{}\"?", key);
+    }
     const Field* best = nullptr;
     std::size_t best_d = std::numeric_limits<std::size_t>::max();
     for (const Field& f : schema()) {
+        const std::string_view f_table = f.name.substr(0, f.name.find('.'));
         const std::string_view f_leaf = f.name.substr(f.name.find('.') + 1);
-        const std::size_t d = std::min(edit_distance(name, f.name), edit_distance(leaf, f_leaf));
+        const std::size_t d =
+            std::min(edit_distance(name, f.name), edit_distance(leaf, f_leaf) + (f_table == table ? 0U : 1U));
         if (d < best_d) {
             best_d = d;
             best = &f;
@@ -413,7 +432,7 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
     const double limit = c.run.integrator == Integrator::gear5 ? std::numbers::pi / 10.0 : std::numbers::pi / 4.0;
     if (omega * c.run.dt > limit) {
         fail("run.dt", fmt::format("{} s is unstable for k_n = {} N/m and a mean pair of mass {} kg "
-                                   "(contact time {:.4g} s, {:.3g} steps per contact; {} needs at least {}); "
+                                   "(contact time {:.4g} s, {:.3g} steps per contact; {} needs at least {:.3g}); "
                                    "use run.dt <= {:.3g} s",
                                    c.run.dt, c.material.kn, m_eff, std::numbers::pi / omega,
                                    std::numbers::pi / (omega * c.run.dt),
@@ -448,7 +467,6 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
     }
     ExperimentConfig c;
     std::map<std::string, std::uint32_t, std::less<>> lines;
-    // Presets first, so that an explicit restitution_n given with them can be checked.
     std::vector<std::pair<std::string, const toml::node*>> items;
     for (const auto& [table_key, table_node] : root) {
         const std::string table_name(table_key.str());
@@ -466,10 +484,15 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
             items.emplace_back(table_name + "." + std::string(key.str()), &node);
         }
     }
-    std::stable_partition(items.begin(), items.end(), [](const auto& item) { return item.first == "material.damping"; });
+    // Unknown keys fail first; known ones are applied in schema order (TOML++ iterates tables
+    // alphabetically), so that presets precede restitution_n and run.strain precedes run.steps.
+    for (const auto& [name, node] : items) {
+        if (!find_field(name)) throw ConfigError(source, name, line_of(*node), unknown_key_message(name));
+    }
+    auto rank = [](const std::string& name) { return find_field(name) - schema().data(); };
+    std::sort(items.begin(), items.end(), [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
     for (const auto& [name, node] : items) {
         const Field* f = find_field(name);
-        if (!f) throw ConfigError(source, name, line_of(*node), unknown_key_message(name));
         lines[name] = line_of(*node);
         Value v;
         if (auto i = node->value_exact<std::int64_t>()) {

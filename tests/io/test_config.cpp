@@ -1,0 +1,280 @@
+// Experiment configuration: embedded default, round trips, overrides, every error message.
+#include <gouge/io/config.hpp>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using namespace gouge::io;
+using Catch::Matchers::Contains;
+
+namespace {
+
+/// The message of the ConfigError that parsing `text` throws (fails the test if none).
+std::string parse_error(const std::string& text) {
+    try {
+        (void)parse_config(text, "exp.toml");
+    } catch (const ConfigError& e) {
+        return e.what();
+    }
+    FAIL("no ConfigError for:\n" << text);
+    return {};
+}
+
+std::string override_error(std::string_view assignment) {
+    ExperimentConfig c;
+    try {
+        apply_override(c, assignment);
+    } catch (const ConfigError& e) {
+        CHECK(c == ExperimentConfig{});  // unchanged on failure
+        return e.what();
+    }
+    FAIL("no ConfigError for --set " << assignment);
+    return {};
+}
+
+ExperimentConfig non_default() {
+    ExperimentConfig c;
+    c.sample.nx = 32;
+    c.sample.ny = 24;
+    c.sample.spacing = 0.75;
+    c.sample.lambda = 2.3;
+    c.sample.orientation = 30.5;
+    c.sample.seed = 9'000'000'000'000'000'000ULL;
+    c.sample.shrink = 0.99;
+    c.material.kt_over_kn = 0.1 + 0.2;  // not a short decimal
+    c.material.friction = 5.0;
+    c.material.damping = Damping::explicit_value;
+    c.material.restitution_n = 0.7;
+    c.run.dt = 0.0025;
+    c.run.steps = 12345;
+    c.run.strain = 12345 * c.run.dt * c.run.shear_rate;
+    c.run.integrator = Integrator::verlet;
+    c.run.gear_c0 = GearC0::three_twentieths;
+    c.run.wall_mode = WallMode::bottom_fixed;
+    c.output.snapshot_every = 0;
+    c.output.vtk_encoding = VtkEncoding::ascii;
+    c.events.k0_method = K0Method::affine;
+    c.events.threshold_factor = 1.5;
+    c.events.profile_bins = 8;
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("the embedded default is the paper's 16x16 isotropic experiment", "[io][config]") {
+    const ExperimentConfig c = parse_config(default_config_text(), "<embedded default>");
+    CHECK(c == ExperimentConfig{});  // the struct defaults and the embedded text agree
+    CHECK(c.sample.nx == 16);
+    CHECK(c.sample.ny == 16);
+    CHECK(c.sample.lambda == 1.0);
+    CHECK(c.material.friction == 0.5);
+    CHECK(c.material.kn == 400.0);
+    CHECK(c.material.density == 10.0);
+    CHECK(c.material.kt_over_kn == 1.0 / 3.0);
+    CHECK(c.material.restitution_t_over_n == 1.0053);
+    CHECK(c.material.restitution_n == calibrated_restitution_n);
+    CHECK(c.run.dt == 0.005);
+    CHECK(c.run.shear_rate == 1.25e-5);
+    CHECK(total_steps(c) == 960'000);
+    CHECK(total_steps(c) <= 1'000'000);
+}
+
+TEST_CASE("to_toml round-trips exactly and is commented with units", "[io][config]") {
+    for (const ExperimentConfig& c : {ExperimentConfig{}, non_default()}) {
+        const std::string text = to_toml(c);
+        CHECK(parse_config(text, "resolved.toml") == c);
+        CHECK(to_toml(parse_config(text, "resolved.toml")) == text);
+    }
+    const std::string text = to_toml(ExperimentConfig{});
+    CHECK_THAT(text, Contains("[material]"));
+    CHECK_THAT(text, Contains("\nkn "));
+    CHECK_THAT(text, Contains("= 400.0 "));
+    CHECK_THAT(text, Contains("# [N/m] normal stiffness k_n"));
+    CHECK_THAT(text, Contains("= \"H\" "));
+    CHECK_THAT(text, Contains("(960000 steps)"));
+}
+
+TEST_CASE("to_json holds every key with its resolved value", "[io][config]") {
+    const ExperimentConfig c = non_default();
+    const auto j = nlohmann::json::parse(to_json(c));
+    CHECK(j["sample"]["nx"] == 32);
+    CHECK(j["sample"]["seed"].get<std::uint64_t>() == c.sample.seed);
+    CHECK(j["sample"]["orientation"].get<double>() == 30.5);
+    CHECK(j["material"]["kt_over_kn"].get<double>() == c.material.kt_over_kn);
+    CHECK(j["material"]["damping"] == "explicit");
+    CHECK(j["run"]["integrator"] == "verlet");
+    CHECK(j["run"]["steps"] == 12345);
+    CHECK(j["events"]["k0_method"] == "affine");
+    std::size_t n = 0;
+    for (const auto& [table, keys] : j.items()) n += keys.size();
+    CHECK(n == config_keys().size());
+}
+
+TEST_CASE("keys not given keep their defaults; orientation and presets", "[io][config]") {
+    const auto c = parse_config("[sample]\norientation = \"V\"\nlambda = 2.3\n[material]\ndamping = \"paper-literal\"\n",
+                                "a.toml");
+    CHECK(c.sample.orientation == 90.0);
+    CHECK(c.sample.lambda == 2.3);
+    CHECK(c.sample.nx == 16);
+    CHECK(c.material.damping == Damping::paper_literal);
+    CHECK(c.material.restitution_n == paper_restitution_n);
+    CHECK(parse_config("[sample]\norientation = -45\n", "a.toml").sample.orientation == -45.0);
+    CHECK(parse_config("[material]\nkn = 800\n", "a.toml").material.kn == 800.0);  // integer for a number
+    const auto explicit_eps = parse_config("[material]\nrestitution_n = 0.8\n", "a.toml");
+    CHECK(explicit_eps.material.damping == Damping::explicit_value);
+    CHECK(explicit_eps.material.restitution_n == 0.8);
+    const auto steps = parse_config("[run]\nsteps = 2000\n", "a.toml");
+    CHECK(total_steps(steps) == 2000);
+    CHECK(steps.run.strain == 2000 * 0.005 * 1.25e-5);
+}
+
+TEST_CASE("configuration errors name the source, line, key and what was expected", "[io][config]") {
+    SECTION("unknown key with a suggestion") {
+        const auto m = parse_error("[sample]\nnx = 16\nnxx = 3\n");
+        CHECK_THAT(m, Contains("exp.toml:3: sample.nxx: unknown key; did you mean \"sample.nx\"?"));
+        CHECK_THAT(parse_error("[material]\nfriciton = 0.5\n"), Contains("did you mean \"material.friction\""));
+        CHECK_THAT(parse_error("[run]\nshear_rate = 1e-5\nintegrater = \"verlet\"\n"),
+                   Contains("exp.toml:3: run.integrater: unknown key; did you mean \"run.integrator\"?"));
+        CHECK_THAT(parse_error("[run]\nzzzzzzzzzzzz = 1\n"), Contains("unknown key (the keys are listed"));
+    }
+    SECTION("unknown table and keys outside tables") {
+        CHECK_THAT(parse_error("[samples]\nnx = 3\n"), Contains("exp.toml:1: samples: unknown table"));
+        CHECK_THAT(parse_error("nx = 16\n"), Contains("exp.toml:1: nx: unknown key; did you mean \"sample.nx\"?"));
+    }
+    SECTION("wrong types") {
+        CHECK_THAT(parse_error("[sample]\n\nnx = 16.5\n"), Contains("exp.toml:3: sample.nx: expected an integer, got 16.5"));
+        CHECK_THAT(parse_error("[material]\nkn = \"400\"\n"),
+                   Contains("exp.toml:2: material.kn: expected a number, got the string \"400\""));
+        CHECK_THAT(parse_error("[material]\nkn = true\n"), Contains("material.kn: expected a number, got a TOML boolean"));
+        CHECK_THAT(parse_error("[run]\nintegrator = 5\n"), Contains("run.integrator: expected a string"));
+        CHECK_THAT(parse_error("[run]\nintegrator = \"rk4\"\n"),
+                   Contains("run.integrator: expected one of \"gear5\", \"verlet\", got \"rk4\""));
+        CHECK_THAT(parse_error("[sample]\norientation = \"D\"\n"),
+                   Contains("sample.orientation: expected \"H\", \"V\" or an angle in degrees"));
+        CHECK_THAT(parse_error("[sample]\nnx = [1, 2]\n"), Contains("sample.nx: expected an integer, got a TOML array"));
+    }
+    SECTION("values out of range") {
+        CHECK_THAT(parse_error("[material]\nkn = -400.0\n"),
+                   Contains("exp.toml:2: material.kn: expected a value > 0, got -400"));
+        CHECK_THAT(parse_error("[material]\nfriction = -0.1\n"), Contains("material.friction: expected a value ≥ 0"));
+        CHECK_THAT(parse_error("[material]\nrestitution_n = 0.0\n"),
+                   Contains("material.restitution_n: expected a value > 0 and ≤ 1, got 0"));
+        CHECK_THAT(parse_error("[material]\nrestitution_n = 1.5\n"), Contains("expected a value > 0 and ≤ 1, got 1.5"));
+        CHECK_THAT(parse_error("[sample]\nnx = 2\n"), Contains("sample.nx: expected an integer from 3 to 4096, got 2"));
+        CHECK_THAT(parse_error("[sample]\nseed = -1\n"), Contains("sample.seed: expected an integer ≥ 0, got -1"));
+        CHECK_THAT(parse_error("[sample]\nlambda = 0.5\n"), Contains("sample.lambda: expected a value ≥ 1"));
+        CHECK_THAT(parse_error("[run]\ndt = 0\n"), Contains("run.dt: expected a value > 0, got 0"));
+        CHECK_THAT(parse_error("[run]\nstrain = nan\n"), Contains("run.strain: expected a finite number"));
+        CHECK_THAT(parse_error("[output]\ntimeseries_every = 0\n"), Contains("output.timeseries_every: expected an integer ≥ 1"));
+    }
+    SECTION("cross-key rules") {
+        CHECK_THAT(parse_error("[material]\ndamping = \"paper-literal\"\nrestitution_n = 0.5\n"),
+                   Contains("exp.toml:3: material.restitution_n: 0.5 conflicts with material.damping = \"paper-literal\""));
+        CHECK_THAT(parse_error("[material]\nrestitution_n = 1.0\n"),
+                   Contains("material.restitution_t_over_n: eps_t = eps_n * restitution_t_over_n = 1.0053 must not exceed 1"));
+        CHECK_THAT(parse_error("[events]\nprofile_bins = 17\n"), Contains("events.profile_bins: 17 bins exceed sample.ny = 16"));
+    }
+    SECTION("an unstable time step says which one would do") {
+        // l = 0.1 m: m_eff = 0.05 kg, omega = 89.4/s, omega dt = 0.447 > pi/10 (gear5 needs >= 10 steps per contact).
+        const auto m = parse_error("[sample]\nspacing = 0.1\n[run]\ndt = 0.005\n");
+        CHECK_THAT(m, Contains("exp.toml:4: run.dt: 0.005 s is unstable"));
+        CHECK_THAT(m, Contains("gear5 needs at least 10"));
+        CHECK_THAT(m, Contains("use run.dt <= 0.00351 s"));
+        // Velocity Verlet takes it (limit pi/4), and gear5 takes the suggested step.
+        CHECK_NOTHROW(parse_config("[sample]\nspacing = 0.1\n[run]\nintegrator = \"verlet\"\n", "a.toml"));
+        CHECK_NOTHROW(parse_config("[sample]\nspacing = 0.1\n[run]\ndt = 0.00351\n", "a.toml"));
+    }
+    SECTION("TOML syntax errors carry the line") {
+        CHECK_THAT(parse_error("[sample]\nnx = 16\nny = = 3\n"), Contains("exp.toml:3: TOML syntax:"));
+    }
+    SECTION("files") {
+        try {
+            (void)load_config("/nonexistent/exp.toml");
+            FAIL("no error");
+        } catch (const ConfigError& e) {
+            CHECK_THAT(std::string(e.what()), Contains("/nonexistent/exp.toml: cannot open the configuration file"));
+            CHECK(e.source() == "/nonexistent/exp.toml");
+        }
+    }
+}
+
+TEST_CASE("ConfigError exposes source, key and line", "[io][config]") {
+    try {
+        (void)parse_config("[material]\n\nfriction = -1\n", "f.toml");
+        FAIL("no error");
+    } catch (const ConfigError& e) {
+        CHECK(e.source() == "f.toml");
+        CHECK(e.key() == "material.friction");
+        CHECK(e.line() == 3);
+    }
+}
+
+TEST_CASE("load_config reads a file", "[io][config]") {
+    const std::string path = std::string(GOUGE_BINARY_DIR) + "/io_test_load.toml";
+    std::ofstream(path) << "[material]\nfriction = 0.0\n";
+    CHECK(load_config(path).material.friction == 0.0);
+}
+
+TEST_CASE("overrides are typed by the schema", "[io][config]") {
+    ExperimentConfig c;
+    apply_override(c, "material.friction=5");
+    CHECK(c.material.friction == 5.0);
+    apply_override(c, "sample.orientation = V");
+    CHECK(c.sample.orientation == 90.0);
+    apply_override(c, "sample.orientation=30");
+    CHECK(c.sample.orientation == 30.0);
+    apply_override(c, "run.integrator=\"verlet\"");
+    CHECK(c.run.integrator == Integrator::verlet);
+    apply_override(c, "run.gear_c0=3/20");
+    CHECK(c.run.gear_c0 == GearC0::three_twentieths);
+    apply_override(c, "sample.seed=42");
+    CHECK(c.sample.seed == 42);
+    apply_override(c, "run.steps=1000");
+    CHECK(total_steps(c) == 1000);
+    CHECK(c.run.strain == 1000 * c.run.dt * c.run.shear_rate);
+    apply_override(c, "run.strain=0.001");
+    CHECK(c.run.steps == 0);
+    CHECK(total_steps(c) == 16000);
+    apply_override(c, "material.damping=paper-literal");
+    CHECK(c.material.restitution_n == paper_restitution_n);
+    apply_override(c, "material.restitution_n=0.7");
+    CHECK(c.material.damping == Damping::explicit_value);
+    apply_override(c, "material.damping=calibrated");
+    CHECK(c.material.restitution_n == calibrated_restitution_n);
+    CHECK(parse_config(to_toml(c), "x") == c);
+}
+
+TEST_CASE("override errors name --set and the key", "[io][config]") {
+    CHECK_THAT(override_error("material.kn"), Contains("--set: material.kn: expected table.key=value"));
+    CHECK_THAT(override_error("material.kn=-3"), Contains("--set: material.kn: expected a value > 0, got -3"));
+    CHECK_THAT(override_error("sample.nx=abc"), Contains("--set: sample.nx: expected an integer, got the string \"abc\""));
+    CHECK_THAT(override_error("sample.nx=1e3"), Contains("--set: sample.nx: expected an integer, got 1000"));
+    CHECK_THAT(override_error("material.mu=0.5"), Contains("--set: material.mu: unknown key; did you mean \"material.friction\"?"));
+    CHECK_THAT(override_error("run.wall_mode=top"), Contains("expected one of \"symmetric\", \"bottom-fixed\""));
+    CHECK_THAT(override_error("sample.spacing=0.01"), Contains("--set: run.dt:"));
+}
+
+TEST_CASE("validate checks a hand-built configuration", "[io][config]") {
+    ExperimentConfig c;
+    CHECK_NOTHROW(validate(c, "built"));
+    c.material.kn = -1.0;
+    CHECK_THROWS_WITH(validate(c, "built"), Contains("built: material.kn: expected a value > 0"));
+    c = ExperimentConfig{};
+    c.material.damping = Damping::paper_literal;  // restitution_n still the calibrated value
+    CHECK_THROWS_WITH(validate(c, "built"), Contains("conflicts with material.damping"));
+}
+
+TEST_CASE("every key is documented in docs/configuration.md with its unit", "[io][config]") {
+    std::ifstream in(std::string(GOUGE_SOURCE_DIR) + "/docs/configuration.md");
+    REQUIRE(in);
+    std::stringstream doc;
+    doc << in.rdbuf();
+    for (const KeyInfo& k : config_keys()) {
+        INFO(k.name);
+        CHECK_THAT(doc.str(), Contains("| `" + std::string(k.name) + "` | " + std::string(k.unit) + " |"));
+    }
+}
