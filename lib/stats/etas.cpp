@@ -157,9 +157,12 @@ EtasFit fit_etas(const EtasData& data, const EtasOptions& options) {
   for (const auto& [cf, alpha, p] : {std::tuple{1e-3, 1.0, 1.1}, std::tuple{1e-2, 2.0, 1.2}, std::tuple{1e-4, 2.5, 1.0}}) {
     Eigen::VectorXd x0(3);
     x0 << std::log(cf * scale), alpha, p;
-    const Minimum m = nelder_mead(negprofile, x0, {.initial_step = 0.3, .f_tolerance = 1e-12, .x_tolerance = 1e-7});
+    // Coarse search from every start, then one fine search from the best.
+    const Minimum m = nelder_mead(negprofile, x0, {.initial_step = 0.3, .f_tolerance = 1e-7, .x_tolerance = 1e-3, .restarts = 0});
     if (m.f < best.f) best = m;
   }
+  if (std::isfinite(best.f))
+    best = nelder_mead(negprofile, best.x, {.initial_step = 0.05, .f_tolerance = 1e-12, .x_tolerance = 1e-7});
   if (!std::isfinite(best.f)) throw std::invalid_argument("ETAS fit: the likelihood has no finite maximum");
 
   EtasFit fit;

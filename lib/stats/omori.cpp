@@ -75,9 +75,10 @@ OmoriFit fit_omori(std::span<const double> times, std::span<const Window> window
   for (const double frac : {1e-4, 1e-2, 1.0}) {
     Eigen::VectorXd x0(2);
     x0 << std::log(std::max(frac * scale, span_lo + 1e-12 * scale)), 1.1;
-    const Minimum m = nelder_mead(profile, x0, {.initial_step = 0.5});
+    const Minimum m = nelder_mead(profile, x0, {.initial_step = 0.5, .f_tolerance = 1e-7, .x_tolerance = 1e-3, .restarts = 0});
     if (m.f < best.f) best = m;
   }
+  if (std::isfinite(best.f)) best = nelder_mead(profile, best.x, {.initial_step = 0.05});
   if (!std::isfinite(best.f)) throw std::invalid_argument("Omori fit: the likelihood has no finite maximum");
   OmoriFit fit;
   fit.c = std::exp(best.x(0));

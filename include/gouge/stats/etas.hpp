@@ -50,7 +50,8 @@ struct EtasFit {
 
 /// Maximum-likelihood ETAS fit. (μ, K) are profiled out exactly for given (c, α, p) (the
 /// likelihood is concave in them: K = (N − μ(T−S))/G and a safeguarded 1-D Newton in μ), and
-/// (ln c, α, p) are found by Nelder-Mead from a fixed set of starts; deterministic.
+/// (ln c, α, p) are found by a coarse Nelder-Mead search from each of a fixed set of starts and a
+/// fine one from the best; deterministic.
 /// Throws std::invalid_argument with fewer than 5 target events or inconsistent data.
 [[nodiscard]] EtasFit fit_etas(const EtasData& data, const EtasOptions& options = {});
 

@@ -43,7 +43,8 @@ struct OmoriFit {
 
 /// Fits (K, c, p) by maximum likelihood on events in several windows sharing the parameters
 /// (one window per stacked sequence). K = N/Σ A(c, p) in closed form; (ln c, p) by Nelder-Mead from
-/// several starts. Throws std::invalid_argument with fewer than 3 events or an empty window.
+/// several starts (coarse), then from the best (fine). Throws std::invalid_argument with fewer than 3
+/// events or an empty window.
 [[nodiscard]] OmoriFit fit_omori(std::span<const double> times, std::span<const Window> windows);
 
 /// As above on the events of `times` inside [start, end] (one window).
