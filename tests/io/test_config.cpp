@@ -182,7 +182,7 @@ TEST_CASE("configuration errors name the source, line, key and what was expected
         // l = 0.1 m: m_eff = 0.05 kg, omega = 89.4/s, omega dt = 0.447 > pi/10 (gear5 needs >= 10 steps per contact).
         const auto m = parse_error("[sample]\nspacing = 0.1\n[run]\ndt = 0.005\n");
         CHECK_THAT(m, Contains("exp.toml:4: run.dt: 0.005 s is unstable"));
-        CHECK_THAT(m, Contains("gear5 needs at least 10"));
+        CHECK_THAT(m, Contains("mass 0.05 kg (contact time 0.03512 s, 7.02 steps per contact; gear5 needs at least 10)"));
         CHECK_THAT(m, Contains("use run.dt <= 0.00351 s"));
         // Velocity Verlet takes it (limit pi/4), and gear5 takes the suggested step.
         CHECK_NOTHROW(parse_config("[sample]\nspacing = 0.1\n[run]\nintegrator = \"verlet\"\n", "a.toml"));
