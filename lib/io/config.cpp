@@ -106,7 +106,7 @@ Field number(std::string_view name, std::string_view unit, std::string_view mean
                 range.check(x);
                 access(c) = x;
             },
-            [=](const ExperimentConfig& c) { return format_number(access(const_cast<ExperimentConfig&>(c))); }};
+            [=](const ExperimentConfig& c) { return format_number(access(c)); }};
 }
 
 template <class Access>
@@ -123,7 +123,7 @@ Field integer(std::string_view name, std::string_view unit, std::string_view mea
                 }
                 access(c) = static_cast<T>(x);
             },
-            [=](const ExperimentConfig& c) { return fmt::format("{}", access(const_cast<ExperimentConfig&>(c))); }};
+            [=](const ExperimentConfig& c) { return fmt::format("{}", access(c)); }};
 }
 
 template <class E, std::size_t N>
@@ -146,7 +146,7 @@ Field choice(std::string_view name, std::string_view meaning, Names<E, N> names,
             },
             [=](const ExperimentConfig& c) {
                 for (const auto& [text, e] : names) {
-                    if (e == access(const_cast<ExperimentConfig&>(c))) return quote(text);
+                    if (e == access(c)) return quote(text);
                 }
                 return quote("?");
             }};
@@ -163,6 +163,16 @@ std::optional<double> preset_restitution(Damping d) {
         case Damping::explicit_value: break;
     }
     return std::nullopt;
+}
+
+/// `field` whose setter also runs `effect` afterwards (a preset that sets other keys).
+template <class Effect>
+Field with_effect(Field field, Effect effect) {
+    field.set = [set = field.set, effect](ExperimentConfig& c, const Value& v) {
+        set(c, v);
+        effect(c);
+    };
+    return field;
 }
 
 /// A restitution_n given without a preset: label it explicit unless it is the preset's value.
@@ -182,13 +192,13 @@ const std::vector<Field>& schema() {
     constexpr auto max_i64 = std::numeric_limits<std::int64_t>::max();
     static const std::vector<Field> fields = {
         integer("sample.nx", "-", "lattice cells across the periodic x direction", 3, 4096,
-                [](ExperimentConfig& c) -> int& { return c.sample.nx; }),
+                [](auto& c) -> auto& { return c.sample.nx; }),
         integer("sample.ny", "-", "lattice cells up, the bottom and top wall rows included", 3, 4096,
-                [](ExperimentConfig& c) -> int& { return c.sample.ny; }),
+                [](auto& c) -> auto& { return c.sample.ny; }),
         number("sample.spacing", "m", "lattice spacing l (mean cell area l^2)", positive,
-               [](ExperimentConfig& c) -> double& { return c.sample.spacing; }),
+               [](auto& c) -> auto& { return c.sample.spacing; }),
         number("sample.lambda", "-", "target mean aspect ratio <lambda> of the cells (1 = unstretched)",
-               Range{1.0, false}, [](ExperimentConfig& c) -> double& { return c.sample.lambda; }),
+               Range{1.0, false}, [](auto& c) -> auto& { return c.sample.lambda; }),
         Field{"sample.orientation", "deg", "long axes: \"H\" (along x), \"V\" (along y) or an angle from x",
               Kind::orientation,
               [](ExperimentConfig& c, const Value& v) {
@@ -213,30 +223,24 @@ const std::vector<Field>& schema() {
                   return format_number(c.sample.orientation);
               }},
         integer("sample.seed", "-", "seed of the lattice jitter (std::mt19937_64)", 0, max_i64,
-                [](ExperimentConfig& c) -> std::uint64_t& { return c.sample.seed; }),
+                [](auto& c) -> auto& { return c.sample.seed; }),
         number("sample.shrink", "-", "scale of every cell about its centroid (1 = packed start)",
-               Range{0.0, true, 1.0, false}, [](ExperimentConfig& c) -> double& { return c.sample.shrink; }),
+               Range{0.0, true, 1.0, false}, [](auto& c) -> auto& { return c.sample.shrink; }),
 
         number("material.density", "kg/m^2", "areal density rho", positive,
-               [](ExperimentConfig& c) -> double& { return c.material.density; }),
+               [](auto& c) -> auto& { return c.material.density; }),
         number("material.kn", "N/m", "normal stiffness k_n", positive,
-               [](ExperimentConfig& c) -> double& { return c.material.kn; }),
+               [](auto& c) -> auto& { return c.material.kn; }),
         number("material.kt_over_kn", "-", "tangential to normal stiffness k_t/k_n", non_negative,
-               [](ExperimentConfig& c) -> double& { return c.material.kt_over_kn; }),
+               [](auto& c) -> auto& { return c.material.kt_over_kn; }),
         number("material.friction", "-", "Coulomb friction coefficient mu", non_negative,
-               [](ExperimentConfig& c) -> double& { return c.material.friction; }),
-        Field{"material.damping", "-",
-              "damping preset: \"calibrated\" (eps_n = 0.5), \"paper-literal\" (0.9875) or \"explicit\"",
-              Kind::choice,
-              [](ExperimentConfig& c, const Value& v) {
-                  choice("", "", damping_names, [](ExperimentConfig& x) -> Damping& { return x.material.damping; })
-                      .set(c, v);
-                  if (auto r = preset_restitution(c.material.damping)) c.material.restitution_n = *r;
-              },
-              [](const ExperimentConfig& c) {
-                  return choice("", "", damping_names, [](ExperimentConfig& x) -> Damping& { return x.material.damping; })
-                      .get(c);
-              }},
+               [](auto& c) -> auto& { return c.material.friction; }),
+        with_effect(choice("material.damping",
+                           "damping preset: \"calibrated\" (eps_n = 0.5), \"paper-literal\" (0.9875) or \"explicit\"",
+                           damping_names, [](auto& c) -> auto& { return c.material.damping; }),
+                    [](ExperimentConfig& c) {
+                        if (auto r = preset_restitution(c.material.damping)) c.material.restitution_n = *r;
+                    }),
         Field{"material.restitution_n", "-",
               "normal restitution coefficient eps_n of a mean pair, (0, 1]; given alone it means "
               "damping = \"explicit\"",
@@ -248,55 +252,49 @@ const std::vector<Field>& schema() {
               },
               [](const ExperimentConfig& c) { return format_number(c.material.restitution_n); }},
         number("material.restitution_t_over_n", "-", "tangential to normal restitution eps_t/eps_n", positive,
-               [](ExperimentConfig& c) -> double& { return c.material.restitution_t_over_n; }),
+               [](auto& c) -> auto& { return c.material.restitution_t_over_n; }),
 
-        number("run.dt", "s", "time step", positive, [](ExperimentConfig& c) -> double& { return c.run.dt; }),
+        number("run.dt", "s", "time step", positive, [](auto& c) -> auto& { return c.run.dt; }),
         number("run.shear_rate", "1/s", "shear rate gamma-dot of the walls", positive,
-               [](ExperimentConfig& c) -> double& { return c.run.shear_rate; }),
-        Field{"run.strain", "-", "total shear strain gamma to run (written derived when run.steps > 0)",
-              Kind::number,
-              [](ExperimentConfig& c, const Value& v) {
-                  const double x = as_number(v);
-                  positive.check(x);
-                  c.run.strain = x;
-                  c.run.steps = 0;
-              },
-              [](const ExperimentConfig& c) { return format_number(c.run.strain); }},
+               [](auto& c) -> auto& { return c.run.shear_rate; }),
+        with_effect(number("run.strain", "-", "total shear strain gamma to run (written derived when run.steps > 0)",
+                           positive, [](auto& c) -> auto& { return c.run.strain; }),
+                    [](ExperimentConfig& c) { c.run.steps = 0; }),
         integer("run.steps", "-", "total steps; overrides run.strain when > 0", 0, max_i64,
-                [](ExperimentConfig& c) -> std::uint64_t& { return c.run.steps; }),
+                [](auto& c) -> auto& { return c.run.steps; }),
         choice("run.integrator", "time integrator: \"gear5\" (Gear predictor-corrector) or \"verlet\"",
                Names<Integrator, 2>{{{"gear5", Integrator::gear5}, {"verlet", Integrator::verlet}}},
-               [](ExperimentConfig& c) -> Integrator& { return c.run.integrator; }),
+               [](auto& c) -> auto& { return c.run.integrator; }),
         choice("run.gear_c0", "Gear corrector coefficient c0: \"3/16\" or \"3/20\"",
                Names<GearC0, 2>{{{"3/16", GearC0::three_sixteenths}, {"3/20", GearC0::three_twentieths}}},
-               [](ExperimentConfig& c) -> GearC0& { return c.run.gear_c0; }),
+               [](auto& c) -> auto& { return c.run.gear_c0; }),
         choice("run.wall_mode", "\"symmetric\" (walls at +-v/2) or \"bottom-fixed\" (top at v)",
                Names<WallMode, 2>{{{"symmetric", WallMode::symmetric}, {"bottom-fixed", WallMode::bottom_fixed}}},
-               [](ExperimentConfig& c) -> WallMode& { return c.run.wall_mode; }),
+               [](auto& c) -> auto& { return c.run.wall_mode; }),
 
         integer("output.timeseries_every", "steps", "steps between rows of timeseries.csv", 1, max_i64,
-                [](ExperimentConfig& c) -> std::uint64_t& { return c.output.timeseries_every; }),
+                [](auto& c) -> auto& { return c.output.timeseries_every; }),
         integer("output.snapshot_every", "steps", "steps between scheduled VTK snapshots (0 = none)", 0, max_i64,
-                [](ExperimentConfig& c) -> std::uint64_t& { return c.output.snapshot_every; }),
+                [](auto& c) -> auto& { return c.output.snapshot_every; }),
         integer("output.checkpoint_every", "steps", "steps between checkpoints (0 = none)", 0, max_i64,
-                [](ExperimentConfig& c) -> std::uint64_t& { return c.output.checkpoint_every; }),
+                [](auto& c) -> auto& { return c.output.checkpoint_every; }),
         integer("output.snapshots_before_events", "-", "VTK snapshots just before this many largest events", 0,
-                max_i64, [](ExperimentConfig& c) -> std::uint64_t& { return c.output.snapshots_before_events; }),
+                max_i64, [](auto& c) -> auto& { return c.output.snapshots_before_events; }),
         choice("output.vtk_encoding", "VTK XML data: \"binary\" (appended raw) or \"ascii\"",
                Names<VtkEncoding, 2>{{{"binary", VtkEncoding::binary}, {"ascii", VtkEncoding::ascii}}},
-               [](ExperimentConfig& c) -> VtkEncoding& { return c.output.vtk_encoding; }),
+               [](auto& c) -> auto& { return c.output.vtk_encoding; }),
 
         choice("events.k0_method", "K0 from the measured steady velocity \"profile\" or the \"affine\" one",
                Names<K0Method, 2>{{{"profile", K0Method::profile}, {"affine", K0Method::affine}}},
-               [](ExperimentConfig& c) -> K0Method& { return c.events.k0_method; }),
+               [](auto& c) -> auto& { return c.events.k0_method; }),
         number("events.threshold_factor", "-", "an avalanche is K > threshold_factor * K0", positive,
-               [](ExperimentConfig& c) -> double& { return c.events.threshold_factor; }),
+               [](auto& c) -> auto& { return c.events.threshold_factor; }),
         number("events.min_quiet_gap", "s", "runs above threshold separated by less than this merge", non_negative,
-               [](ExperimentConfig& c) -> double& { return c.events.min_quiet_gap; }),
+               [](auto& c) -> auto& { return c.events.min_quiet_gap; }),
         number("events.k0_window", "-", "strain over which the velocity profile is averaged for K0", positive,
-               [](ExperimentConfig& c) -> double& { return c.events.k0_window; }),
+               [](auto& c) -> auto& { return c.events.k0_window; }),
         integer("events.profile_bins", "-", "y bins of the velocity profile (0 = one per lattice row)", 0, max_int,
-                [](ExperimentConfig& c) -> int& { return c.events.profile_bins; }),
+                [](auto& c) -> auto& { return c.events.profile_bins; }),
     };
     return fields;
 }
