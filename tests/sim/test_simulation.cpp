@@ -296,7 +296,10 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   CHECK(std::isfinite(o.kinetic));
   CHECK(o.shear_force > 0.0);
   CHECK(o.normal_force > 0.0);
-  CHECK(o.multiple_crossings >= 0);
+  // virial identity: in (quasi-static) equilibrium Σ f_x l_y = Σ_walls F_x y and Σ f_y l_y = Σ_walls F_y y,
+  // so the contact stress matches the wall stresses
+  CHECK(o.contact_stress(1, 1) == Approx(o.normal_stress).epsilon(0.05));
+  CHECK(-o.contact_stress(0, 1) == Approx(o.shear_stress).epsilon(0.1));
 
   // a checkpoint of another sample is refused
   gouge::sample::SampleOptions small;
@@ -305,4 +308,34 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   Sim d(gouge::sample::generate(small), p);
   gouge::MemoryReader r2(w.bytes());
   CHECK_THROWS_WITH(d.serialize(r2), Catch::Contains("does not fit"));
+}
+
+TEST_CASE("K0: profile and affine estimates on prescribed velocity fields", "[sim][k0]") {
+  gouge::sample::SampleOptions so;
+  so.nx = 8;
+  so.ny = 8;
+  const Sample s = gouge::sample::generate(so);
+  gouge::SimulationParameters p;
+  p.shear_rate = 1e-3;
+  gouge::Simulation<> sim(s, p);
+  // uniform flow: the profile is flat and K0 equals the kinetic energy
+  for (std::size_t k = 0; k < sim.size(); ++k)
+    if (sim.kind(k) == Kind::bulk) sim.set_velocity(k, {0.01, 0.0}, 0.0);
+  CHECK(sim.observe().k0_profile == 0.0);  // nothing accumulated yet
+  sim.accumulate_profile();
+  sim.accumulate_profile();
+  auto o = sim.observe();
+  CHECK(o.profile_samples == 2);
+  CHECK(o.k0_profile == Approx(o.kinetic_translational).epsilon(1e-12));
+  // affine flow between the walls: the affine K0 equals the kinetic energy
+  const auto wv = sim.wall_velocities();
+  for (std::size_t k = 0; k < sim.size(); ++k) {
+    if (sim.kind(k) != Kind::bulk) continue;
+    const double y = sim.position(k).y();
+    sim.set_velocity(k, {wv.bottom + (wv.top - wv.bottom) * (y - sim.bottom_line()) / sim.gap(), 0.0}, 0.0);
+  }
+  o = sim.observe();
+  CHECK(o.k0_affine == Approx(o.kinetic_translational).epsilon(1e-12));
+  sim.reset_profile();
+  CHECK(sim.observe().profile_samples == 0);
 }

@@ -45,6 +45,15 @@ struct Observables {
   std::uint64_t neighbor_builds = 0;  ///< Verlet-list builds since the start
 };
 
+/// Wall-clock time spent in each phase of step() while phase timing is on (s).
+struct PhaseTimes {
+  double integration = 0;  ///< predict, correct and the wall constraints
+  double neighbors = 0;    ///< rebuild test and Verlet-list rebuilds
+  double vertices = 0;     ///< world-frame vertices and boxes
+  double contacts = 0;     ///< overlaps, contact law, force accumulation and the finiteness check
+  std::uint64_t steps = 0; ///< steps timed
+};
+
 /// One contact, for output (Simulation::for_each_contact).
 struct ContactView {
   std::uint32_t i = 0, j = 0;     ///< particle indices (sample order), i < j

@@ -32,8 +32,10 @@
 #include <gouge/sim/parameters.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <span>
 #include <stdexcept>
@@ -104,16 +106,30 @@ class Simulation {
   /// Advances one time step. Throws SimulationError (see error.hpp) when the step produces a
   /// non-finite value or a containment.
   void step() {
+    PhaseClock clock(timing_);
     integ_.predict();
     const double t = static_cast<double>(step_ + 1) * params_.dt;
     impose_walls(t);
+    clock.lap(times_.integration);
     if (list_.needs_rebuild(neighbor_input())) rebuild();
+    clock.lap(times_.neighbors);
     update_world();
+    clock.lap(times_.vertices);
     compute_forces();
+    clock.lap(times_.contacts);
     integ_.correct(acc_);
     impose_walls(t);
+    clock.lap(times_.integration);
+    times_.steps += timing_ ? 1U : 0U;
     ++step_;
   }
+
+  /// Turns the per-phase wall-clock timing of step() on or off (off by default; costs ~0.1 µs a step).
+  void set_phase_timing(bool on) noexcept { timing_ = on; }
+  /// Accumulated phase times (not part of the checkpointed state).
+  [[nodiscard]] const PhaseTimes& phase_times() const noexcept { return times_; }
+  /// Forgets the accumulated phase times.
+  void reset_phase_times() noexcept { times_ = {}; }
 
   /// Runs `steps` steps and calls observer(*this) after every `every`-th step (every = 0: never).
   template <class Observer>
@@ -138,6 +154,11 @@ class Simulation {
   }
   /// Gap h between the centre lines (mean centroid height) of the two wall layers (m).
   [[nodiscard]] double gap() const noexcept { return gap_; }
+  /// Centre line (mean centroid height) of the bottom wall layer (m); top_line() − bottom_line() = gap().
+  [[nodiscard]] double bottom_line() const noexcept { return y_bottom_; }
+  /// Centre line of the top wall layer (m).
+  [[nodiscard]] double top_line() const noexcept { return y_bottom_ + gap_; }
+  /// Period L_x (m).
   [[nodiscard]] double width() const noexcept { return width_; }
   [[nodiscard]] const SimulationParameters& parameters() const noexcept { return params_; }
   [[nodiscard]] const Law& law() const noexcept { return law_; }
@@ -315,6 +336,19 @@ class Simulation {
   }
 
  private:
+  /// Adds the time since the last lap to a phase total when timing is on.
+  struct PhaseClock {
+    using clock = std::chrono::steady_clock;
+    bool on;
+    clock::time_point last = on ? clock::now() : clock::time_point{};
+    void lap(double& total) noexcept {
+      if (!on) return;
+      const auto now = clock::now();
+      total += std::chrono::duration<double>(now - last).count();
+      last = now;
+    }
+  };
+
   // ---- set-up -------------------------------------------------------------------------------
   void setup(const sample::Sample& s) {
     const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
@@ -475,7 +509,8 @@ class Simulation {
       Record& rec = records_[p];
       const double xi = integ_.position(i), yi = integ_.position(n_ + i);
       const double dx = integ_.position(j) - xi;
-      const double shift = width_ * std::round(dx / width_);  // j's image is at x_j − shift
+      // j's image next to i is at x_j − shift
+      const double shift = std::abs(dx) > 0.5 * width_ ? width_ * std::round(dx / width_) : 0.0;
       const geometry::Box& bi = box_[i];
       const geometry::Box& bj = box_[j];
       if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift || bj.lo.y() > bi.hi.y() ||
@@ -483,6 +518,9 @@ class Simulation {
         if (rec.active != 0) rec = Record{};
         continue;
       }
+      const Vec2 pos_i(xi, yi), pos_j(integ_.position(j) - shift, integ_.position(n_ + j));
+      // a pair that was apart last step is usually still separated along its centre line
+      if (rec.active == 0 && separated_along(pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift)) continue;
       std::span<const Vec2> wj = world_[j].vertices();
       if (shift != 0.0) {
         image_.clear();
@@ -494,7 +532,6 @@ class Simulation {
         if (rec.active != 0) rec = Record{};
         continue;
       }
-      const Vec2 pos_i(xi, yi), pos_j(integ_.position(j) - shift, integ_.position(n_ + j));
       if (o.has(geometry::OverlapFlag::a_in_b) || o.has(geometry::OverlapFlag::b_in_a)) {
         throw SimulationError(SimulationError::Kind::containment, step_ + 1, {i, j},
                               "step " + std::to_string(step_ + 1) + ": particle " +
@@ -557,6 +594,15 @@ class Simulation {
                integ_.position(2 * n_ + k) + integ_.velocity(k) + integ_.velocity(n_ + k) + integ_.velocity(2 * n_ + k);
     }
     if (!std::isfinite(check)) report_non_finite();
+  }
+
+  /// True when the projections of a and of b (shifted by −shift in x) on u do not overlap.
+  [[nodiscard]] static bool separated_along(const Vec2& u, std::span<const Vec2> a, std::span<const Vec2> b,
+                                            double shift) noexcept {
+    double a_max = -std::numeric_limits<double>::infinity(), b_min = std::numeric_limits<double>::infinity();
+    for (const Vec2& v : a) a_max = std::max(a_max, u.dot(v));
+    for (const Vec2& v : b) b_min = std::min(b_min, u.dot(v));
+    return a_max < b_min - u.x() * shift;
   }
 
   void add_wall_load(std::uint32_t w, const Vec2& f) noexcept {
@@ -625,6 +671,8 @@ class Simulation {
   std::size_t bins_ = 1;
   std::vector<double> profile_sum_, profile_count_;
   std::uint64_t profile_samples_ = 0;
+  bool timing_ = false;
+  PhaseTimes times_;
 };
 
 extern template class Simulation<DefaultLaw, Gear5>;

@@ -1,0 +1,64 @@
+// Steps per second of Simulation<DefaultLaw, Gear5> (and Verlet) on the paper's isotropic samples
+// in steady shear: the sample is sheared through a transient first, then timed.
+//
+//   bench_shear --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// Counters: steps_per_s, contacts_per_particle, and the share of each phase of the step.
+#include <gouge/sample/sample.hpp>
+#include <gouge/sim/simulation.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+
+namespace {
+
+constexpr std::uint64_t transient_steps = 20000;  // strain 0.25 at the benchmark's shear rate
+
+/// A sheared simulation after its transient, built once per (integrator, size).
+template <class Integ>
+gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n) {
+  static std::map<int, std::unique_ptr<gouge::Simulation<gouge::DefaultLaw, Integ>>> cache;
+  auto& slot = cache[n];
+  if (!slot) {
+    gouge::sample::SampleOptions so;
+    so.nx = n;
+    so.ny = n;
+    gouge::SimulationParameters p;
+    // 100× the paper's rate so that the transient (strain 0.25) takes 20,000 steps; the cost of a
+    // step depends on the contact network, not on the rate.
+    p.shear_rate = 1.25e-3;
+    slot = std::make_unique<gouge::Simulation<gouge::DefaultLaw, Integ>>(gouge::sample::generate(so), p);
+    slot->run(transient_steps);
+  }
+  return *slot;
+}
+
+template <class Integ>
+void BM_Shear(benchmark::State& state) {
+  auto& sim = sheared<Integ>(static_cast<int>(state.range(0)));
+  sim.reset_phase_times();
+  sim.set_phase_timing(state.range(1) != 0);
+  for (auto _ : state) sim.step();
+  sim.set_phase_timing(false);
+  const auto o = sim.observe();
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["contacts_per_particle"] = o.coordination;
+  state.counters["particles"] = static_cast<double>(sim.size());
+  if (state.range(1) != 0) {
+    const auto& t = sim.phase_times();
+    const double total = t.integration + t.neighbors + t.vertices + t.contacts;
+    state.counters["share_integration"] = t.integration / total;
+    state.counters["share_neighbors"] = t.neighbors / total;
+    state.counters["share_vertices"] = t.vertices / total;
+    state.counters["share_contacts"] = t.contacts / total;
+  }
+}
+
+}  // namespace
+
+// Args: {lattice size, phase timing}
+BENCHMARK(BM_Shear<gouge::Gear5>)->Args({16, 0})->Args({32, 0})->Args({16, 1})->Args({32, 1})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Shear<gouge::VelocityVerlet>)->Args({16, 0})->Args({32, 0})->Unit(benchmark::kMicrosecond);
