@@ -101,7 +101,7 @@ bool clip(const Ring& in, const Side& sd, double tol, Ring& out, bool& collinear
       if (!emit(in.x[ku], in.y[ku], in.on_a[ku])) return false;
       if (next_out && !crossing(0)) return false;
     } else if (dc >= -tol) {  // on the line: keep it; the edge follows b if the next is outside
-      collinear = collinear || dn <= tol;
+      collinear = collinear || (dn >= -tol && dn <= tol);
       if (!emit(in.x[ku], in.y[ku], next_out ? 0 : in.on_a[ku])) return false;
     } else if (dn > tol) {  // outside, next inside: the crossing, continuing along the old edge
       if (!crossing(in.on_a[ku])) return false;
@@ -198,14 +198,16 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
   }
   if (collinear) r.flags |= bit(OverlapFlag::collinear);
 
-  // Area, centroid and crossings in one pass.
+  // Area, centroid and crossings in one pass, about the ring's first vertex p0 so that round-off
+  // scales with the overlap's own size (an overlap far smaller than the pair stays accurate).
   const int k_n = cur->n;
+  const Vec2 p0(cur->x[0], cur->y[0]);
   double a2 = 0;
   Vec2 mom = Vec2::Zero(), mean = Vec2::Zero(), s = Vec2::Zero();
   bool any_a = false, any_b = false;
   for (int k = 0; k < k_n; ++k) {
     const auto ku = static_cast<std::size_t>(k), kn = static_cast<std::size_t>(k + 1 == k_n ? 0 : k + 1);
-    const Vec2 p(cur->x[ku], cur->y[ku]), q(cur->x[kn], cur->y[kn]);
+    const Vec2 p = Vec2(cur->x[ku], cur->y[ku]) - p0, q = Vec2(cur->x[kn], cur->y[kn]) - p0;
     const double c = cross(p, q);
     a2 += c;
     mom += c * (p + q);
@@ -213,22 +215,22 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
     const bool now = cur->on_a[ku] != 0, before = cur->on_a[k == 0 ? static_cast<std::size_t>(k_n - 1) : ku - 1] != 0;
     any_a = any_a || now;
     any_b = any_b || !now;
-    if (now != before) {  // before on a, now on b: a leaves b here (P_out)
+    if (now != before) {  // before on a, now on b: a leaves b here (P_out); as many in as out
       s += before ? p : Vec2(-p);
-      if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + o, before};
+      if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, before};
     }
-    if constexpr (WithRegion) region->push_back(p + o);
+    if constexpr (WithRegion) region->push_back(p + p0 + o);
   }
   if (r.n_crossings > 2) r.flags |= bit(OverlapFlag::multiple_crossings);
   r.line = s;
   r.length = s.norm();
   if (!(0.5 * a2 > tol * size)) {
-    r.centroid = mean / static_cast<double>(k_n) + o;
+    r.centroid = mean / static_cast<double>(k_n) + p0 + o;
     r.flags |= bit(OverlapFlag::touching);
     return r;
   }
   r.area = 0.5 * a2;
-  r.centroid = mom / (3 * a2) + o;
+  r.centroid = mom / (3 * a2) + p0 + o;
   if (r.area <= sliver_area * size * size) r.flags |= bit(OverlapFlag::sliver);
   if (!any_b) r.flags |= bit(OverlapFlag::a_in_b);
   if (!any_a) r.flags |= bit(OverlapFlag::b_in_a);
