@@ -6,28 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include <charconv>
-#include <cmath>
-#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <string>
-
-namespace {
-
-/// "H" → 0°, "V" → 90°, else a finite number of degrees; throws CLI::ValidationError.
-double parse_orientation(const std::string& text) {
-  if (text == "H" || text == "h") return 0.0;
-  if (text == "V" || text == "v") return 90.0;
-  double deg = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), deg);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(deg)) {
-    throw CLI::ValidationError("--orientation", "expected H, V or an angle in degrees, got '" + text + "'");
-  }
-  return deg;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Generate an x-periodic Voronoi sample of convex polygons (see docs/samples.md)", "gouge-sample"};
@@ -46,9 +27,14 @@ int main(int argc, char** argv) {
   app.add_option("--svg", svg, "also draw the sample to this SVG file");
   try {
     app.parse(argc, argv);
-    opt.orientation_deg = parse_orientation(orientation);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  }
+  try {
+    opt.orientation_deg = gouge::sample::parse_orientation(orientation);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "gouge-sample: error: --" << e.what() << '\n';
+    return 2;
   }
   try {
     gouge::sample::SampleReport r;

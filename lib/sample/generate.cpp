@@ -64,11 +64,11 @@ double lambda_of(double jxx, double jxy, double jyy) noexcept {
 struct Map {
   double a = 1, b = 0, d = 1;
 };
+/// Matching U Uᵀ = [[a² + b², b d], [b d, d²]] term by term gives d² = m22, b d = m12 and, as
+/// det(U Uᵀ) = 1, a = 1/d. c, sn: cos θ0, sin θ0.
 Map stretch_map(double s, double c, double sn) noexcept {
-  const double m11 = s * c * c + sn * sn / s;
   const double m22 = s * sn * sn + c * c / s;
   const double m12 = (s - 1 / s) * sn * c;
-  (void)m11;  // a² + b² = m11 follows from det(U Uᵀ) = 1.
   const double d = std::sqrt(m22);
   return {1 / d, m12 / d, d};
 }

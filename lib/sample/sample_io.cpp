@@ -31,6 +31,17 @@ const char* to_string(Kind kind) noexcept {
   return "?";
 }
 
+double parse_orientation(std::string_view text) {
+  if (text == "H" || text == "h") return 0.0;
+  if (text == "V" || text == "v") return 90.0;
+  double deg = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), deg);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(deg)) {
+    throw std::invalid_argument(fmt::format("orientation: expected H, V or an angle in degrees, got '{}'", text));
+  }
+  return deg;
+}
+
 SampleReport measure(const Sample& sample) {
   SampleReport r;
   const std::size_t n = sample.cells.size();

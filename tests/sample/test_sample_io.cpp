@@ -142,3 +142,15 @@ TEST_CASE("SVG drawing has one polygon per cell, walls in their own colours") {
   REQUIRE(count("class=\"top_wall\"") == 16);
   REQUIRE(svg.rfind("</svg>") != std::string::npos);
 }
+
+TEST_CASE("orientation text: H, V or degrees") {
+  using Catch::Matchers::Contains;
+  REQUIRE(gouge::sample::parse_orientation("H") == 0.0);
+  REQUIRE(gouge::sample::parse_orientation("V") == 90.0);
+  REQUIRE(gouge::sample::parse_orientation("30") == 30.0);
+  REQUIRE(gouge::sample::parse_orientation("-12.5") == -12.5);
+  for (const char* bad : {"", "X", "45deg", "nan", "inf", " 3", "HV"}) {
+    CAPTURE(bad);
+    REQUIRE_THROWS_WITH(gouge::sample::parse_orientation(bad), Contains("orientation: expected H, V or an angle"));
+  }
+}

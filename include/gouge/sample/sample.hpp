@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gouge::sample {
@@ -32,6 +33,11 @@ enum class Kind : std::uint8_t {
 
 /// The word used for a kind in sample files and output ("bulk", "bottom_wall", "top_wall").
 [[nodiscard]] const char* to_string(Kind kind) noexcept;
+
+/// Parses an orientation as the programs and configuration files take it: "H" (0°, long axes along
+/// the shear), "V" (90°) or a finite number of degrees ("30", "-12.5"). Throws std::invalid_argument
+/// naming the text otherwise.
+[[nodiscard]] double parse_orientation(std::string_view text);
 
 /// A packing of convex polygons in a box periodic in x.
 struct Sample {
