@@ -1,0 +1,283 @@
+// End-to-end tests of gouge-shear: a short run (files, columns, JSON keys, no NaN, events equal to
+// the batch detector on the written series), each configuration error (clear message, non-zero
+// exit, nothing written), and exact resume after SIGKILL.
+#include <gouge/io/config.hpp>
+#include <gouge/stats/avalanche.hpp>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path work = fs::path(GOUGE_BINARY_DIR) / "tests" / "programs" / "shear";
+const std::string exe = GOUGE_SHEAR_EXE;
+
+/// A small, fast experiment: 8×8 sample, shear 100× faster than the paper's so that the K0
+/// transient (strain 0.01) and some events fit in a few thousand steps.
+const std::string small =
+    "--set sample.nx=8 --set sample.ny=8 --set run.shear_rate=1.25e-3 --set events.k0_window=0.01 "
+    "--set events.min_quiet_gap=0.5 --set output.timeseries_every=20 --set output.snapshot_every=1000 "
+    "--set output.checkpoint_every=1000 --set output.snapshots_before_events=2";
+
+struct Run {
+  int status;  ///< exit status (-1 when killed by a signal)
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs gouge-shear with `args` (a shell word list), capturing stdout and stderr.
+Run run(const std::string& args) {
+  fs::create_directories(work);
+  const std::string cmd = exe + " " + args + " >" + (work / "stdout").string() + " 2>" + (work / "stderr").string();
+  const int raw = std::system(cmd.c_str());
+  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return {status, slurp(work / "stdout"), slurp(work / "stderr")};
+}
+
+/// Rows of a gouge CSV: header names, then the numbers of each data row.
+struct Table {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  [[nodiscard]] std::size_t column(const std::string& name) const {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return i;
+    FAIL("no column " << name);
+    return 0;
+  }
+};
+
+Table read_table(const fs::path& p) {
+  std::ifstream in(p);
+  REQUIRE(in);
+  Table t;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (t.names.empty()) {
+      t.names = cells;
+      continue;
+    }
+    REQUIRE(cells.size() == t.names.size());
+    std::vector<double> row;
+    for (const auto& c : cells) {
+      std::size_t used = 0;
+      const double v = std::stod(c, &used);
+      REQUIRE(used == c.size());
+      REQUIRE(std::isfinite(v));
+      row.push_back(v);
+    }
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("gouge-shear: a short run writes every output, consistent with the batch detector") {
+  const fs::path dir = work / "short";
+  fs::remove_all(dir);
+  const Run r = run(small + " --steps 4000 --out " + dir.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());  // no progress line when stderr is not a terminal
+  for (const char* f : {"config.toml", "timeseries.csv", "events.csv", "summary.json", "checkpoint.bin", "snapshots.pvd"})
+    CHECK(fs::is_regular_file(dir / f));
+
+  // config.toml is the fully resolved configuration
+  const auto cfg = gouge::io::load_config(dir / "config.toml");
+  CHECK(cfg.sample.nx == 8);
+  CHECK(cfg.run.steps == 4000);
+  CHECK(cfg.run.shear_rate == 1.25e-3);
+
+  const Table ts = read_table(dir / "timeseries.csv");
+  for (const char* c : {"time", "strain", "kinetic_energy", "k0", "shear_force", "normal_force", "stored_energy",
+                        "sliding_fraction", "rotational_energy", "shear_force_top", "shear_force_bottom",
+                        "normal_force_top", "normal_force_bottom", "shear_stress", "coordination"})
+    CHECK_NOTHROW(ts.column(c));
+  REQUIRE(ts.rows.size() == 4000 / 20);
+  const std::size_t t = ts.column("time"), g = ts.column("strain"), k = ts.column("kinetic_energy"),
+                    k0 = ts.column("k0"), kr = ts.column("rotational_energy"), fn = ts.column("normal_force");
+  for (std::size_t i = 0; i < ts.rows.size(); ++i) {
+    const auto& row = ts.rows[i];
+    CHECK(row[t] == Approx(0.005 * 20.0 * static_cast<double>(i + 1)).epsilon(1e-12));
+    CHECK(row[g] == Approx(1.25e-3 * row[t]).epsilon(1e-9));  // γ = γ̇ t with the walls at ±γ̇h/2
+    CHECK(row[k] >= row[kr]);
+    CHECK(row[kr] >= 0.0);
+  }
+  CHECK(ts.rows.back()[fn] > 0.0);  // the packing pushes the walls apart
+
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  for (const char* key : {"steps", "wall_seconds", "steps_per_second", "n_particles", "contacts_per_particle",
+                          "n_events", "version", "parameters", "k0", "completed"})
+    CHECK(summary.contains(key));
+  CHECK(summary["steps"] == 4000);
+  CHECK(summary["n_particles"] == 64);
+  CHECK(summary["completed"] == true);
+  CHECK(summary["contacts_per_particle"].get<double>() > 2.0);
+  const double k0_value = summary["k0"].get<double>();
+  REQUIRE(k0_value > 0.0);
+
+  // events.csv = the batch detector run on the written K series after the transient
+  const Table ev = read_table(dir / "events.csv");
+  for (const char* c : {"start_time", "end_time", "start_strain", "duration", "released_energy", "peak_kinetic_energy"})
+    CHECK_NOTHROW(ev.column(c));
+  CHECK(summary["n_events"] == ev.rows.size());
+  std::vector<gouge::stats::AvalancheSample> series;
+  for (const auto& row : ts.rows) {
+    if (row[g] < 0.01) continue;
+    CHECK(row[k0] == k0_value);
+    series.push_back({row[t], row[g], row[k], {}});
+  }
+  const auto batch = gouge::stats::detect_avalanches(series, {.threshold = k0_value, .min_gap = 0.5, .shear_rate = 1.25e-3});
+  std::size_t complete = 0;
+  for (const auto& a : batch) complete += a.truncated ? 0 : 1;
+  REQUIRE(complete == ev.rows.size());
+  const std::size_t e0 = ev.column("start_time"), er = ev.column("released_energy"), pk = ev.column("peak_kinetic_energy");
+  for (std::size_t i = 0; i < complete; ++i) {
+    CHECK(ev.rows[i][e0] == batch[i].start_time);
+    CHECK(ev.rows[i][er] == Approx(batch[i].released_energy).epsilon(1e-12));
+    CHECK(ev.rows[i][pk] == batch[i].peak);
+  }
+
+  // snapshots: initial + every 1000 steps, particles and contacts each
+  const std::string pvd = slurp(dir / "snapshots.pvd");
+  for (const char* f : {"snapshots/step_0000000000_particles.vtp", "snapshots/step_0000004000_contacts.vtp"}) {
+    CHECK(pvd.find(f) != std::string::npos);
+    CHECK(fs::is_regular_file(dir / f));
+  }
+}
+
+TEST_CASE("gouge-shear: configuration errors name the key, exit non-zero and write nothing") {
+  const fs::path dir = work / "never";
+  fs::remove_all(dir);
+  struct Case {
+    std::string args, expect;
+  };
+  const fs::path bad_file = work / "bad.toml";
+  fs::create_directories(work);
+  std::ofstream(bad_file) << "[sample]\nnx = 8\n\n[material]\nstiffness = 3\n";
+  const fs::path typo_file = work / "typo.toml";
+  std::ofstream(typo_file) << "[run]\ndt = \"fast\"\n";
+  const std::vector<Case> cases = {
+      {"--set material.bogus=1", "material.bogus"},
+      {"--set sample.nx=abc", "sample.nx"},
+      {"--set material.kn=-400", "material.kn"},
+      {"--set material.friction=-0.5", "material.friction"},
+      {"--set run.dt=0.5", "use run.dt <="},
+      {"--set material.restitution_n=1.5", "material.restitution_n"},
+      {bad_file.string(), "material.stiffness"},
+      {bad_file.string(), ":5"},
+      {typo_file.string(), "run.dt"},
+      {"--steps 10 --strain 0.1", "excludes"},
+      {"--steps 0", "--steps"},
+      {"/nonexistent/exp.toml", "/nonexistent/exp.toml"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.args);
+    const Run r = run(c.args + " --out " + dir.string());
+    CAPTURE(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(c.expect) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir));
+  }
+  const Run no_out = run("--steps 10");
+  CHECK(no_out.status == 2);
+  CHECK(no_out.err.find("--out") != std::string::npos);
+}
+
+TEST_CASE("gouge-shear: output directory errors") {
+  const Run unwritable = run(small + " --steps 100 --out /proc/gouge-shear-test");
+  CHECK(unwritable.status == 1);
+  CHECK(unwritable.err.find("/proc/gouge-shear-test") != std::string::npos);
+
+  const fs::path dir = work / "existing";
+  fs::remove_all(dir);
+  REQUIRE(run(small + " --steps 200 --out " + dir.string()).status == 0);
+  const std::string before = slurp(dir / "timeseries.csv");
+  const Run again = run(small + " --steps 400 --out " + dir.string());
+  CHECK(again.status == 1);
+  CHECK(again.err.find("already holds a run") != std::string::npos);
+  CHECK(slurp(dir / "timeseries.csv") == before);  // untouched
+  CHECK(read_table(dir / "timeseries.csv").rows.size() == 10);
+
+  const Run forced = run(small + " --steps 400 --force --out " + dir.string());
+  CHECK(forced.status == 0);
+  CHECK(read_table(dir / "timeseries.csv").rows.size() == 20);
+
+  const fs::path empty = work / "empty";
+  fs::create_directories(empty);
+  const Run nothing = run("--resume " + empty.string());
+  CHECK(nothing.status == 1);
+  CHECK(nothing.err.find("holds no run") != std::string::npos);
+  const Run mixed = run("--resume " + dir.string() + " --set material.friction=0");
+  CHECK(mixed.status == 2);
+}
+
+TEST_CASE("gouge-shear: a run killed with SIGKILL and resumed equals the uninterrupted run") {
+  const std::string args = small + " --steps 12000";
+  const fs::path ref = work / "reference", cut = work / "killed";
+  fs::remove_all(ref);
+  fs::remove_all(cut);
+  REQUIRE(run(args + " --out " + ref.string()).status == 0);
+
+  // start the same run, kill it as soon as its first checkpoint exists
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string cmd = "exec " + exe + " " + args + " --out " + cut.string() + " >/dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(cut / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE(WIFSIGNALED(status));  // killed midway, not finished
+  REQUIRE(fs::exists(cut / "checkpoint.bin"));
+  CHECK(slurp(cut / "timeseries.csv") != slurp(ref / "timeseries.csv"));
+
+  const Run resumed = run("--resume " + cut.string());
+  INFO(resumed.err);
+  REQUIRE(resumed.status == 0);
+  CHECK(slurp(cut / "timeseries.csv") == slurp(ref / "timeseries.csv"));
+  CHECK(slurp(cut / "events.csv") == slurp(ref / "events.csv"));
+  CHECK(slurp(cut / "snapshots.pvd") == slurp(ref / "snapshots.pvd"));
+  CHECK(slurp(cut / "checkpoint.bin").size() == slurp(ref / "checkpoint.bin").size());
+
+  // a finished run extended with --resume --steps equals the longer run
+  const fs::path part = work / "extended", whole = work / "whole";
+  fs::remove_all(part);
+  fs::remove_all(whole);
+  REQUIRE(run(small + " --steps 3000 --out " + part.string()).status == 0);
+  REQUIRE(run("--resume " + part.string() + " --steps 6000").status == 0);
+  REQUIRE(run(small + " --steps 6000 --out " + whole.string()).status == 0);
+  CHECK(slurp(part / "timeseries.csv") == slurp(whole / "timeseries.csv"));
+  CHECK(slurp(part / "events.csv") == slurp(whole / "events.csv"));
+  CHECK(gouge::io::load_config(part / "config.toml") == gouge::io::load_config(whole / "config.toml"));
+}
