@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -237,14 +238,28 @@ void setup_aftershocks(CLI::App& sub) {
     const SequenceLaws laws = sequence_laws(energy, seq);
     result["bath"] = {{"mean", fixed(laws.bath_mean)}, {"std", fixed(laws.bath_std)}, {"n", laws.bath_n}};
     result["productivity"] = fixed(laws.productivity);
-    const WaitingTimeFit w = about(o->file, [&] { return fit_waiting_times(st.elapsed, seq.size(), o->bins_per_decade); });
-    result["d"] = w.d;
-    result["p"] = w.p;
-    result["p_std_lsq"] = fixed(w.p_std);
-    result["histogram"] = {{"t", w.t}, {"n", w.n}, {"count", w.counts}};
-    const OmoriFit f = about(o->file, [&] { return fit_omori(st.elapsed, st.windows); });
-    result["mle"] = {{"K", f.K}, {"c", f.c}, {"p", f.p}, {"K_std", fixed(f.K_std)}, {"c_std", fixed(f.c_std)},
-                     {"p_std", fixed(f.p_std)}, {"loglikelihood", f.loglikelihood}, {"aic", f.aic}, {"n", f.n}};
+    // Each fit needs enough aftershocks; one that cannot be made is null with the reason in "warnings".
+    json warnings = json::array();
+    try {
+      const WaitingTimeFit w = fit_waiting_times(st.elapsed, seq.size(), o->bins_per_decade);
+      result["d"] = w.d;
+      result["p"] = w.p;
+      result["p_std_lsq"] = fixed(w.p_std);
+      result["histogram"] = {{"t", w.t}, {"n", w.n}, {"count", w.counts}};
+    } catch (const std::invalid_argument& e) {
+      result["d"] = result["p"] = result["p_std_lsq"] = result["histogram"] = nullptr;
+      warnings.push_back(fmt::format("{}: n(t) fit: {}", o->file, e.what()));
+    }
+    try {
+      const OmoriFit f = fit_omori(st.elapsed, st.windows);
+      result["mle"] = {{"K", f.K}, {"c", f.c}, {"p", f.p}, {"K_std", fixed(f.K_std)}, {"c_std", fixed(f.c_std)},
+                       {"p_std", fixed(f.p_std)}, {"loglikelihood", f.loglikelihood}, {"aic", f.aic}, {"n", f.n}};
+    } catch (const std::invalid_argument& e) {
+      result["mle"] = nullptr;
+      warnings.push_back(fmt::format("{}: Omori MLE: {}", o->file, e.what()));
+    }
+    for (const auto& w : warnings) std::cerr << "gouge-stats: warning: " << w.get<std::string>() << '\n';
+    result["warnings"] = warnings;
     out->print(result);
   });
 }

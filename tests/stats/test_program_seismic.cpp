@@ -174,4 +174,13 @@ TEST_CASE("gouge-stats seismic subcommands refuse bad input with a message namin
   r = run("omori " + write_temp("few.csv", "time\n1\n") + " --json");
   CHECK(r.status == 1);
   CHECK_THAT(r.err, Catch::Contains("few.csv"));
+  // Too few aftershocks for the fits: null results with a warning, not a failure.
+  r = run("aftershocks " + write_temp("ev1.csv", "start_time,released_energy\n1,100\n2,1\n3,100\n") + " --json");
+  CHECK(r.status == 0);
+  CHECK_THAT(r.err, Catch::Contains("warning") && Catch::Contains("ev1.csv"));
+  const json j = json::parse(r.out);
+  CHECK(j.at("mle").is_null());
+  CHECK(j.at("p").is_null());
+  CHECK(j.at("warnings").size() == 2);
+  CHECK(j.at("n_sequences").get<int>() == 2);
 }
