@@ -13,9 +13,12 @@ constexpr int ring_cap = max_overlap_vertices;
 constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::uint32_t>(f); }
 
 // The polygon being clipped, in coordinates relative to a local origin, stored as separate x and y
-// arrays so that the distance loops vectorise. on_a[k] tells whether the edge from vertex k to
-// vertex k + 1 lies on a's boundary (1) or on an edge line of b (0): a vertex where this changes
-// from 1 to 0 is a P_out, from 0 to 1 a P_in. lo, hi: the bounding box of the vertices.
+// arrays so that the distance loops vectorise. on_a[k] tells on whose boundary the edge from
+// vertex k to vertex k + 1 lies: a's (1), an edge line of b (0), or both (shared: an edge of a on
+// an edge line of b, the two interiors on the same side). A vertex where the owner changes from a
+// to b is a P_out, from b to a a P_in. lo, hi: the bounding box of the vertices.
+constexpr unsigned char owner_b = 0, owner_a = 1, owner_both = 2;
+
 struct Ring {
   std::array<double, ring_cap> x, y;
   std::array<unsigned char, ring_cap> on_a;
@@ -68,13 +71,17 @@ void side(const Ring& r, const Line& l, Side& sd) noexcept {
   sd.out = out;
 }
 
-// True when two consecutive ring vertices lie on the line (an edge on b's edge line).
-bool has_collinear_edge(const Ring& r, const Side& sd, double tol) noexcept {
+// Marks the ring's edges of a that lie on the line as shared; true if there is one.
+bool mark_shared(Ring& r, const Side& sd, double tol) noexcept {
+  bool any = false;
   for (int k = 0; k < r.n; ++k) {
     const auto ku = static_cast<std::size_t>(k), kn = static_cast<std::size_t>(k + 1 == r.n ? 0 : k + 1);
-    if (std::abs(sd.d[ku]) <= tol && std::abs(sd.d[kn]) <= tol) return true;
+    if (std::abs(sd.d[ku]) <= tol && std::abs(sd.d[kn]) <= tol) {
+      any = true;
+      if (r.on_a[ku] == owner_a) r.on_a[ku] = owner_both;
+    }
   }
-  return false;
+  return any;
 }
 
 // Clips `in` by b's side of a line, given the vertices' distances, into `out`. Returns false if
@@ -99,10 +106,12 @@ bool clip(const Ring& in, const Side& sd, double tol, Ring& out, bool& collinear
     };
     if (dc > tol) {  // inside: keep it; leaving? add the crossing, from which the edge follows b
       if (!emit(in.x[ku], in.y[ku], in.on_a[ku])) return false;
-      if (next_out && !crossing(0)) return false;
+      if (next_out && !crossing(owner_b)) return false;
     } else if (dc >= -tol) {  // on the line: keep it; the edge follows b if the next is outside
-      collinear = collinear || (dn >= -tol && dn <= tol);
-      if (!emit(in.x[ku], in.y[ku], next_out ? 0 : in.on_a[ku])) return false;
+      const bool next_on = dn >= -tol && dn <= tol;  // then this edge lies on the line
+      collinear = collinear || next_on;
+      const unsigned char owner = next_out ? owner_b : next_on && in.on_a[ku] == owner_a ? owner_both : in.on_a[ku];
+      if (!emit(in.x[ku], in.y[ku], owner)) return false;
     } else if (dn > tol) {  // outside, next inside: the crossing, continuing along the old edge
       if (!crossing(in.on_a[ku])) return false;
     }
@@ -142,7 +151,7 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
   for (std::size_t i = 0; i < n; ++i) {
     r0.x[i] = a[i].x() - o.x();
     r0.y[i] = a[i].y() - o.y();
-    r0.on_a[i] = 1;
+    r0.on_a[i] = owner_a;
   }
   r0.n = static_cast<int>(n);
   r0.lo = ba.lo - o;
@@ -176,7 +185,7 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
     if (box_inside(l, cur->lo, cur->hi)) continue;
     side(*cur, l, sd);
     if (sd.out == 0) {  // nothing to cut; on the line?
-      collinear = collinear || (sd.in < cur->n && has_collinear_edge(*cur, sd, l.tol));
+      if (sd.in < cur->n && mark_shared(*cur, sd, l.tol)) collinear = true;
       continue;
     }
     if (sd.in == 0) {
@@ -187,7 +196,7 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
       }
       r.centroid = c / (cur->n - sd.out) + o;
       r.flags |= bit(OverlapFlag::touching);
-      if (collinear || has_collinear_edge(*cur, sd, l.tol)) r.flags |= bit(OverlapFlag::collinear);
+      if (mark_shared(*cur, sd, l.tol) || collinear) r.flags |= bit(OverlapFlag::collinear);
       return r;
     }
     if (!clip(*cur, sd, l.tol, *next, collinear)) {
@@ -202,6 +211,7 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
   // scales with the overlap's own size (an overlap far smaller than the pair stays accurate).
   const int k_n = cur->n;
   const Vec2 p0(cur->x[0], cur->y[0]);
+  constexpr std::array<double, 3> weight{0.0, 1.0, 0.5};
   double a2 = 0;
   Vec2 mom = Vec2::Zero(), mean = Vec2::Zero(), s = Vec2::Zero();
   bool any_a = false, any_b = false;
@@ -212,12 +222,16 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
     a2 += c;
     mom += c * (p + q);
     mean += p;
-    const bool now = cur->on_a[ku] != 0, before = cur->on_a[k == 0 ? static_cast<std::size_t>(k_n - 1) : ku - 1] != 0;
-    any_a = any_a || now;
-    any_b = any_b || !now;
-    if (now != before) {  // before on a, now on b: a leaves b here (P_out); as many in as out
-      s += before ? p : Vec2(-p);
-      if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, before};
+    // S = Σ over a's edges of the edge vector (+ half of each shared edge) = Σ_k (w_{k−1} − w_k) p_k
+    // with weights w = 0, 1, ½ for b, a, shared: the chains' Σ (P_out − P_in), antisymmetric even
+    // when edges are shared (shared edges are half a's and half b's from either side).
+    const unsigned char now = cur->on_a[ku], before = cur->on_a[k == 0 ? static_cast<std::size_t>(k_n - 1) : ku - 1];
+    any_a = any_a || now == owner_a;
+    any_b = any_b || now == owner_b;
+    if (now != before) {
+      const double dw = weight[before] - weight[now];
+      s += dw * p;
+      if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, dw > 0};
     }
     if constexpr (WithRegion) region->push_back(p + p0 + o);
   }

@@ -257,12 +257,27 @@ TEST_CASE("collinear edges with overlap: area, contact line across the overlap",
   CHECK(o.area == Approx(1.0).epsilon(1e-15));
   CHECK(o.has(OverlapFlag::collinear));
   CHECK_FALSE(o.has(OverlapFlag::touching));
-  REQUIRE(o.n_crossings == 2);
-  CHECK((o.line - Vec2(0, 1)).norm() < 1e-15);  // from P_in (1, 0) to P_out (1, 1)
+  // The shared bottom and top count half for each polygon; the four ends of the shared segments
+  // are listed as crossings; S = (0, 1), from (1, 0) where b's edge starts to (1, 1).
+  CHECK(o.n_crossings == 4);
+  CHECK(o.has(OverlapFlag::multiple_crossings));
+  CHECK((o.line - Vec2(0, 1)).norm() < 1e-15);
   CHECK((o.normal - Vec2(1, 0)).norm() < 1e-15);
   CHECK(o.depth() == Approx(1.0));
   const Overlap r = geo::overlap(rectangle(1, 0, 3, 1), rectangle(0, 0, 2, 1));
   CHECK((o.line + r.line).norm() < 1e-15);
+}
+
+TEST_CASE("an edge shared in the same direction: S stays antisymmetric", "[geometry][overlap][degenerate]") {
+  // Found by the fuzzer: both triangles have the diagonal (15000, 15000) → (0, 0) as an edge.
+  const std::array<Vec2, 3> a{{{0, 0}, {15000, 12000}, {15000, 15000}}}, b{{{0, 0}, {11000, 0}, {15000, 15000}}};
+  const Overlap o = geo::overlap(a, b), r = geo::overlap(b, a);
+  CHECK(o.has(OverlapFlag::collinear));
+  CHECK(o.area == Approx(r.area).epsilon(1e-15));
+  CHECK((o.line + r.line).norm() < 1e-9);
+  // The crossing of a's first edge with b's second: on both boundaries.
+  const Vec2 x = 11000.0 / 11800 * Vec2(15000, 12000);  // (15000s, 12000s) = (11000 + 4000t, 15000t)
+  CHECK(o.area == Approx(0.5 * std::abs(gouge::cross(x, Vec2(15000, 15000)))).epsilon(1e-14));
 }
 
 TEST_CASE("slivers: correct, flagged, and the normal is still defined", "[geometry][overlap][degenerate]") {

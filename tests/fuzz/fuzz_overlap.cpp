@@ -1,0 +1,129 @@
+// libFuzzer target: two convex polygons from the fuzz bytes, overlap() checked against
+// Boost.Geometry and the kernel's invariants (finite output, area ≤ the smaller polygon,
+// antisymmetry, the region's area). Any violation aborts with a message.
+//
+// Bytes: [mode][n][m] then the vertices. Mode bit 0: integer grid (exact shared edges, collinear
+// edges, touching corners are frequent) or fine coordinates; bits 1-3: scale 10^(k-3).
+// Each polygon is the convex hull of its points, so the input is always convex and CCW.
+#define BOOST_GEOMETRY_NO_ROBUSTNESS
+#include <gouge/geometry/boost_registration.hpp>
+#include <gouge/geometry/overlap.hpp>
+#include <gouge/geometry/polygon.hpp>
+
+#include <boost/geometry.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace {
+
+using gouge::Vec2;
+using gouge::geometry::Overlap;
+using gouge::geometry::OverlapFlag;
+using gouge::geometry::Polygon;
+namespace bg = boost::geometry;
+namespace geo = gouge::geometry;
+
+struct Bytes {
+  const std::uint8_t* p;
+  std::size_t n;
+  std::uint32_t take(int k) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < k; ++i) {
+      v = (v << 8) | (n > 0 ? *p : 0U);
+      if (n > 0) ++p, --n;
+    }
+    return v;
+  }
+};
+
+// Convex hull (Andrew's monotone chain), counter-clockwise, without collinear points.
+std::vector<Vec2> hull(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& u, const Vec2& v) { return u.x() < v.x() || (u.x() == v.x() && u.y() < v.y()); });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return {};
+  std::vector<Vec2> h(2 * pts.size());
+  std::size_t k = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = k;
+    for (const Vec2& v : pts) {
+      while (k >= start + 2 && gouge::cross(h[k - 1] - h[k - 2], v - h[k - 2]) <= 0) --k;
+      h[k++] = v;
+    }
+    --k;  // the last point is the first of the other chain
+    std::reverse(pts.begin(), pts.end());
+  }
+  h.resize(k);
+  return h;
+}
+
+[[noreturn]] void fail(const char* what, const Polygon& a, const Polygon& b, const Overlap& o) {
+  std::fprintf(stderr, "fuzz_overlap: %s\n  area %.17g flags %u crossings %d\n", what, o.area, o.flags, o.n_crossings);
+  for (const Polygon* p : {&a, &b}) {
+    std::fprintf(stderr, "  polygon:");
+    for (const Vec2& v : *p) std::fprintf(stderr, " (%.17g, %.17g)", v.x(), v.y());
+    std::fprintf(stderr, "\n");
+  }
+  std::abort();
+}
+
+bool finite(const Overlap& o) {
+  bool ok = std::isfinite(o.area) && o.centroid.allFinite() && o.line.allFinite() && o.normal.allFinite() &&
+            std::isfinite(o.length) && o.n_crossings >= 0 && o.n_crossings <= geo::max_crossings;
+  for (int k = 0; k < o.n_crossings; ++k) ok = ok && o.crossings[static_cast<std::size_t>(k)].point.allFinite();
+  return ok;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n_bytes) {
+  Bytes in{data, n_bytes};
+  const std::uint32_t mode = in.take(1);
+  const bool grid = (mode & 1U) != 0;
+  const double scale = std::pow(10.0, static_cast<double>((mode >> 1) & 7U) - 3.0);
+  Polygon poly[2];
+  for (Polygon& p : poly) {
+    const int count = 3 + static_cast<int>(in.take(1) % 14);
+    std::vector<Vec2> pts;
+    for (int k = 0; k < count; ++k) {
+      const double x = grid ? static_cast<double>(in.take(1) % 16) : static_cast<double>(in.take(3)) / 0x1p24 * 16;
+      const double y = grid ? static_cast<double>(in.take(1) % 16) : static_cast<double>(in.take(3)) / 0x1p24 * 16;
+      pts.emplace_back(scale * x, scale * y);
+    }
+    const std::vector<Vec2> h = hull(pts);
+    if (h.size() < 3 || h.size() > static_cast<std::size_t>(geo::default_capacity)) return 0;
+    p = Polygon(h);
+  }
+  const Polygon& a = poly[0];
+  const Polygon& b = poly[1];
+  const double size = 16 * scale, area_a = geo::area(a), area_b = geo::area(b);
+
+  geo::OverlapRegion region;
+  const Overlap o = geo::overlap(a, b, region), r = geo::overlap(b, a);
+  if (!finite(o) || !finite(r)) fail("non-finite result", a, b, o);
+  if (o.has(OverlapFlag::bad_input)) fail("valid input flagged bad", a, b, o);
+  if (o.area < 0 || o.area > std::min(area_a, area_b) * (1 + 1e-12) + 1e-12 * size * size) fail("area above the smaller polygon", a, b, o);
+  if (!o.empty() && std::abs(geo::area(region) - o.area) > 1e-12 * size * size) fail("region area differs", a, b, o);
+  if (!o.empty() && (o.length > 0) != (o.normal.norm() > 0.5) && !o.has(OverlapFlag::vanishing_line)) fail("normal not unit", a, b, o);
+  // Antisymmetry, up to what the on-the-line tolerance can move (touching vs sliver).
+  const double area_tol = 1e-10 * size * size;
+  if (std::abs(o.area - r.area) > area_tol) fail("area(a, b) != area(b, a)", a, b, o);
+  if (o.area > 1e-6 * size * size && (o.line + r.line).norm() > 1e-9 * size) fail("S(a, b) != -S(b, a)", a, b, o);
+
+  // Boost.Geometry as the oracle of the area.
+  std::vector<bg::model::polygon<Vec2, false, false>> out;
+  try {
+    bg::intersection(a, b, out);
+  } catch (const std::exception&) {
+    return 0;  // Boost refuses some degenerate input; nothing to compare
+  }
+  double ref = 0;
+  for (const auto& q : out) ref += bg::area(q);
+  if (std::abs(ref - o.area) > area_tol + 1e-12 * ref) fail("area differs from Boost.Geometry", a, b, o);
+  return 0;
+}
