@@ -203,6 +203,43 @@ TEST_CASE("the standard column sets hold the DESIGN.md names", "[io][csv]") {
     }
 }
 
+TEST_CASE("TimeseriesRow and EventRow fill their columns by name", "[io][csv]") {
+    auto value_of = [](const std::vector<Column>& cols, const auto& values, const std::string& name) {
+        REQUIRE(cols.size() == values.size());
+        for (std::size_t i = 0; i < cols.size(); ++i) {
+            if (cols[i].name == name) return values[i];
+        }
+        FAIL("no column " << name);
+        return 0.0;
+    };
+    TimeseriesRow t;
+    t.time = 1, t.strain = 2, t.kinetic_energy = 3, t.k0 = 4, t.shear_force = 5, t.normal_force = 6;
+    t.stored_energy = 7, t.sliding_fraction = 8, t.step = 9, t.rotational_energy = 10, t.shear_force_bottom = 11;
+    t.shear_force_top = 12, t.normal_force_bottom = 13, t.normal_force_top = 14, t.friction_ratio = 15;
+    t.shear_stress = 16, t.normal_stress = 17, t.coordination = 18, t.contacts = 19;
+    const auto tc = timeseries_columns();
+    const auto tv = t.values();
+    double k = 0;
+    for (const char* name : {"time", "strain", "kinetic_energy", "k0", "shear_force", "normal_force", "stored_energy",
+                             "sliding_fraction", "step", "rotational_energy", "shear_force_bottom", "shear_force_top",
+                             "normal_force_bottom", "normal_force_top", "friction_ratio", "shear_stress",
+                             "normal_stress", "coordination", "contacts"}) {
+        CHECK(value_of(tc, tv, name) == ++k);
+    }
+    EventRow e;
+    e.start_time = 1, e.end_time = 2, e.start_strain = 3, e.duration = 4, e.released_energy = 5;
+    e.peak_kinetic_energy = 6, e.end_strain = 7, e.stress_drop = 8, e.stored_energy_drop = 9;
+    e.sliding_fraction_before = 10, e.samples = 11;
+    const auto ec = event_columns();
+    const auto ev = e.values();
+    k = 0;
+    for (const char* name : {"start_time", "end_time", "start_strain", "duration", "released_energy",
+                             "peak_kinetic_energy", "end_strain", "stress_drop", "stored_energy_drop",
+                             "sliding_fraction_before", "samples"}) {
+        CHECK(value_of(ec, ev, name) == ++k);
+    }
+}
+
 namespace {
 enum class Color : std::uint8_t { red = 3, green = 7 };
 
