@@ -19,6 +19,7 @@
 #include <chrono>
 #include <optional>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -179,6 +180,7 @@ class Driver {
     const auto& out = cfg_.output;
     io::Progress progress(first, total_);
     const auto t0 = std::chrono::steady_clock::now();
+    cpu0_ = std::clock();
     const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     try {
       while (sim_.steps() < total_) {
@@ -341,6 +343,7 @@ class Driver {
   void write_summary(double wall_total, double seconds, std::uint64_t first, bool completed,
                      std::vector<std::pair<std::string, double>> extra = {}) {
     const auto o = sim_.observe();
+    const double cpu = static_cast<double>(std::clock() - cpu0_) / CLOCKS_PER_SEC;
     io::RunSummary s;
     s.steps = sim_.steps();
     s.wall_seconds = wall_total;
@@ -363,7 +366,9 @@ class Driver {
                {"multiple_crossings", static_cast<double>(o.multiple_crossings)},
                {"vanishing_lines", static_cast<double>(o.vanishing_lines)},
                {"neighbor_builds", static_cast<double>(o.neighbor_builds)},
-               {"session_steps", static_cast<double>(sim_.steps() - first)}};
+               {"session_steps", static_cast<double>(sim_.steps() - first)},
+               {"session_cpu_seconds", cpu},
+               {"steps_per_cpu_second", cpu > 0 ? static_cast<double>(sim_.steps() - first) / cpu : 0.0}};
     for (auto& e : extra) s.extra.push_back(std::move(e));
     io::write_summary(req_.dir / "summary.json", s, cfg_);
   }
@@ -396,6 +401,7 @@ class Driver {
   io::PvdIndex snapshots_{req_.dir / "snapshots.pvd"};
   DriverState state_;
   Frame current_;
+  std::clock_t cpu0_ = 0;  ///< process CPU time at the start of the loop
 };
 
 }  // namespace

@@ -70,6 +70,11 @@ int main(int argc, char** argv) {
       req.dir = resume;
       req.mode = io::ExistingRun::resume;
       source = (req.dir / "config.toml").string();
+      try {
+        io::prepare_output_dir(req.dir, req.mode);  // checks only: the directory must hold a run
+      } catch (const io::IoError& e) {
+        return fail(shear::exit_io, e.what());
+      }
       req.config = io::load_config(req.dir / "config.toml");
     } else {
       req.dir = out;

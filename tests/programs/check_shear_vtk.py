@@ -87,8 +87,10 @@ def main():
         for c in contacts:
             data = load(c)
             n = data.GetNumberOfLines()
-            if n < 64:
+            if n < 64 and "step_0000000000" not in c.name:  # the packed start has no overlap yet
                 fail(f"{c}: only {n} contact lines")
+            if n == 0:
+                continue
             check_arrays(c, data, ["normal_force", "tangential_force", "deformation", "tangential_spring", "sliding",
                                    "particle_i", "particle_j"], n)
             if (vtk_to_numpy(data.GetCellData().GetArray("normal_force")) > 0).any():
