@@ -93,10 +93,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n_by
     for (int k = 0; k < count; ++k) {
       const double x = grid ? static_cast<double>(in.take(1) % 16) : static_cast<double>(in.take(3)) / 0x1p24 * 16;
       const double y = grid ? static_cast<double>(in.take(1) % 16) : static_cast<double>(in.take(3)) / 0x1p24 * 16;
-      pts.emplace_back(scale * x, scale * y);
+      pts.emplace_back(x, y);  // exact binary fractions: the hull's orientation tests are exact
     }
-    const std::vector<Vec2> h = hull(pts);
+    std::vector<Vec2> h = hull(pts);
     if (h.size() < 3 || h.size() > static_cast<std::size_t>(geo::default_capacity)) return 0;
+    for (Vec2& v : h) v *= scale;
     p = Polygon(h);
   }
   const Polygon& a = poly[0];
@@ -124,6 +125,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n_by
   }
   double ref = 0;
   for (const auto& q : out) ref += bg::area(q);
+  // Without its rescaling, Boost.Geometry itself fails on some degenerate pairs (e.g. a tiny
+  // polygon on the edge of a large one sharing a vertex: it returns the large one). Such an
+  // oracle answer breaks area(a ∩ b) ≤ min(area(a), area(b)) and is not compared.
+  if (ref > std::min(area_a, area_b) * (1 + 1e-12) + area_tol) return 0;
   if (std::abs(ref - o.area) > area_tol + 1e-12 * ref) fail("area differs from Boost.Geometry", a, b, o);
   return 0;
 }
