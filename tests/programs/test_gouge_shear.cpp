@@ -7,7 +7,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -31,7 +33,7 @@ const std::string exe = GOUGE_SHEAR_EXE;
 /// transient (strain 0.01) and some events fit in a few thousand steps.
 const std::string small =
     "--set sample.nx=8 --set sample.ny=8 --set run.shear_rate=1.25e-3 --set events.k0_window=0.01 "
-    "--set events.min_quiet_gap=0.5 --set output.timeseries_every=20 --set output.snapshot_every=1000 "
+    "--set events.min_quiet_gap=0.5 --set events.threshold_factor=1.1 --set output.timeseries_every=20 --set output.snapshot_every=1000 "
     "--set output.checkpoint_every=1000 --set output.snapshots_before_events=2";
 
 struct Run {
@@ -100,7 +102,7 @@ Table read_table(const fs::path& p) {
 TEST_CASE("gouge-shear: a short run writes every output, consistent with the batch detector") {
   const fs::path dir = work / "short";
   fs::remove_all(dir);
-  const Run r = run(small + " --steps 4000 --out " + dir.string());
+  const Run r = run(small + " --steps 8000 --out " + dir.string());
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());  // no progress line when stderr is not a terminal
@@ -110,7 +112,7 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
   // config.toml is the fully resolved configuration
   const auto cfg = gouge::io::load_config(dir / "config.toml");
   CHECK(cfg.sample.nx == 8);
-  CHECK(cfg.run.steps == 4000);
+  CHECK(cfg.run.steps == 8000);
   CHECK(cfg.run.shear_rate == 1.25e-3);
 
   const Table ts = read_table(dir / "timeseries.csv");
@@ -118,7 +120,7 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
                         "sliding_fraction", "rotational_energy", "shear_force_top", "shear_force_bottom",
                         "normal_force_top", "normal_force_bottom", "shear_stress", "coordination"})
     CHECK_NOTHROW(ts.column(c));
-  REQUIRE(ts.rows.size() == 4000 / 20);
+  REQUIRE(ts.rows.size() == 8000 / 20);
   const std::size_t t = ts.column("time"), g = ts.column("strain"), k = ts.column("kinetic_energy"),
                     k0 = ts.column("k0"), kr = ts.column("rotational_energy"), fn = ts.column("normal_force");
   for (std::size_t i = 0; i < ts.rows.size(); ++i) {
@@ -134,12 +136,14 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
   for (const char* key : {"steps", "wall_seconds", "steps_per_second", "n_particles", "contacts_per_particle",
                           "n_events", "version", "parameters", "k0", "completed"})
     CHECK(summary.contains(key));
-  CHECK(summary["steps"] == 4000);
+  CHECK(summary["steps"] == 8000);
   CHECK(summary["n_particles"] == 64);
   CHECK(summary["completed"] == true);
   CHECK(summary["contacts_per_particle"].get<double>() > 2.0);
   const double k0_value = summary["k0"].get<double>();
   REQUIRE(k0_value > 0.0);
+  const double threshold = summary["threshold"].get<double>();
+  CHECK(threshold == Approx(1.1 * k0_value).epsilon(1e-15));
 
   // events.csv = the batch detector run on the written K series after the transient
   const Table ev = read_table(dir / "events.csv");
@@ -152,10 +156,11 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
     CHECK(row[k0] == k0_value);
     series.push_back({row[t], row[g], row[k], {}});
   }
-  const auto batch = gouge::stats::detect_avalanches(series, {.threshold = k0_value, .min_gap = 0.5, .shear_rate = 1.25e-3});
+  const auto batch = gouge::stats::detect_avalanches(series, {.threshold = threshold, .min_gap = 0.5, .shear_rate = 1.25e-3});
   std::size_t complete = 0;
   for (const auto& a : batch) complete += a.truncated ? 0 : 1;
   REQUIRE(complete == ev.rows.size());
+  REQUIRE(complete >= 3);
   const std::size_t e0 = ev.column("start_time"), er = ev.column("released_energy"), pk = ev.column("peak_kinetic_energy");
   for (std::size_t i = 0; i < complete; ++i) {
     CHECK(ev.rows[i][e0] == batch[i].start_time);
@@ -163,9 +168,23 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
     CHECK(ev.rows[i][pk] == batch[i].peak);
   }
 
+  // the snapshots before the two largest events, and only those, are kept
+  std::vector<std::size_t> order(complete);
+  for (std::size_t i = 0; i < complete; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ev.rows[a][er] > ev.rows[b][er]; });
+  const std::string events_pvd = slurp(dir / "events.pvd");
+  for (std::size_t rank = 0; rank < complete; ++rank) {
+    const std::string stem = "snapshots/before_event_" + std::string(6 - std::to_string(order[rank]).size(), '0') +
+                             std::to_string(order[rank]);
+    CAPTURE(stem);
+    CHECK(fs::exists(dir / (stem + "_particles.vtp")) == (rank < 2));
+    CHECK(fs::exists(dir / (stem + "_contacts.vtp")) == (rank < 2));
+    CHECK((events_pvd.find(stem) != std::string::npos) == (rank < 2));
+  }
+
   // snapshots: initial + every 1000 steps, particles and contacts each
   const std::string pvd = slurp(dir / "snapshots.pvd");
-  for (const char* f : {"snapshots/step_0000000000_particles.vtp", "snapshots/step_0000004000_contacts.vtp"}) {
+  for (const char* f : {"snapshots/step_0000000000_particles.vtp", "snapshots/step_0000008000_contacts.vtp"}) {
     CHECK(pvd.find(f) != std::string::npos);
     CHECK(fs::is_regular_file(dir / f));
   }
