@@ -48,6 +48,20 @@ fs::path temp_name(const fs::path& target) {
 
 std::span<const std::string_view> run_files() noexcept { return run_file_names; }
 
+RunPaths::RunPaths(const fs::path& run_dir)
+    : dir(run_dir),
+      config(run_dir / "config.toml"),
+      timeseries(run_dir / "timeseries.csv"),
+      events(run_dir / "events.csv"),
+      summary(run_dir / "summary.json"),
+      checkpoint(run_dir / "checkpoint.bin"),
+      pvd(run_dir / "snapshots.pvd"),
+      snapshots(run_dir / "snapshots") {}
+
+std::string RunPaths::particles_snapshot(std::uint64_t step) { return fmt::format("snapshots/particles_{:010}.vtp", step); }
+
+std::string RunPaths::contacts_snapshot(std::uint64_t step) { return fmt::format("snapshots/contacts_{:010}.vtp", step); }
+
 void prepare_output_dir(const fs::path& dir, ExistingRun mode) {
     std::error_code ec;
     const auto status = fs::status(dir, ec);
@@ -86,6 +100,8 @@ void prepare_output_dir(const fs::path& dir, ExistingRun mode) {
                 fs::remove(dir / name, ec);
                 if (ec) throw IoError(fmt::format("{}: cannot remove: {}", (dir / name).string(), ec.message()));
             }
+            fs::remove_all(RunPaths(dir).snapshots, ec);
+            if (ec) throw IoError(fmt::format("{}: cannot remove: {}", RunPaths(dir).snapshots.string(), ec.message()));
             break;
         case ExistingRun::resume:
             if (found.empty()) throw IoError(fmt::format("{}: holds no run to resume", dir.string()));

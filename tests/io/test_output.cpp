@@ -61,9 +61,19 @@ TEST_CASE("prepare_output_dir creates, refuses, overwrites and resumes", "[io][f
     CHECK_THROWS_WITH(prepare_output_dir(dir, ExistingRun::refuse),
                       Contains(dir.string() + ": already holds a run (config.toml); use --resume"));
     CHECK_NOTHROW(prepare_output_dir(dir, ExistingRun::resume));
+    const RunPaths paths(dir);
+    fs::create_directories(paths.snapshots);
+    write_file_atomic(paths.dir / RunPaths::particles_snapshot(1200), "old");
     prepare_output_dir(dir, ExistingRun::overwrite);
-    CHECK(!fs::exists(dir / "config.toml"));
+    CHECK(!fs::exists(paths.config));
+    CHECK(!fs::exists(paths.snapshots));
     CHECK(fs::exists(dir / "notes.txt"));  // only the run's own files go
+    CHECK(RunPaths::contacts_snapshot(42) == "snapshots/contacts_0000000042.vtp");
+    for (const fs::path& p : {paths.config, paths.timeseries, paths.events, paths.summary, paths.checkpoint, paths.pvd}) {
+        write_file_atomic(p, "x");  // each of them marks the directory as holding a run
+        CHECK_THROWS_WITH(prepare_output_dir(dir, ExistingRun::refuse), Contains(p.filename().string()));
+        fs::remove(p);
+    }
 
     write_file_atomic(base / "file", "x");
     CHECK_THROWS_WITH(prepare_output_dir(base / "file", ExistingRun::refuse), Contains("exists and is not a directory"));
