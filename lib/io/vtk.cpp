@@ -260,6 +260,13 @@ PvdIndex PvdIndex::load(const std::filesystem::path& path) {
     return index;
 }
 
+PvdIndex PvdIndex::restore(std::filesystem::path path, std::vector<PvdEntry> entries) {
+    PvdIndex index(std::move(path));
+    index.entries_ = std::move(entries);
+    index.write();
+    return index;
+}
+
 void PvdIndex::add(PvdEntry entry) {
     entries_.push_back(std::move(entry));
     write();

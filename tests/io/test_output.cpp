@@ -440,6 +440,8 @@ TEST_CASE("VTK documents check their inputs; .pvd round-trips", "[io][vtk]") {
     loaded.drop_after(0.5);
     CHECK(loaded.entries().size() == 2);
     CHECK(PvdIndex::load(dir / "snapshots.pvd").entries().size() == 2);
+    PvdIndex::restore(dir / "snapshots.pvd", index.entries());
+    CHECK(PvdIndex::load(dir / "snapshots.pvd").entries() == index.entries());
     write_file_atomic(dir / "junk.pvd", "<VTKFile type=\"Collection\">\n<DataSet timestep=\"x\" file=\"a\"/>\n");
     CHECK_THROWS_WITH(PvdIndex::load(dir / "junk.pvd"), Contains("junk.pvd:2: unexpected DataSet line"));
     write_file_atomic(dir / "junk2.pvd", "hello\n");

@@ -80,6 +80,10 @@ public:
     /// naming the file and line when it is not such a file.
     static PvdIndex load(const std::filesystem::path& path);
 
+    /// A collection holding exactly `entries` (e.g. those stored in a checkpoint), written at once.
+    /// Throws IoError.
+    static PvdIndex restore(std::filesystem::path path, std::vector<PvdEntry> entries);
+
     /// Appends a dataset and rewrites the file. Throws IoError.
     void add(PvdEntry entry);
 
