@@ -397,6 +397,12 @@ Value parse_value_text(std::string_view text, Kind kind) {
     return std::string(text);
 }
 
+/// Steps per flat contact of a mean pair below which a run is refused: Gear's corrector amplifies
+/// below about 10 (reference/model-notes.md); Verlet is neutral up to omega dt = 2, and 4 steps
+/// (omega dt = pi/4) leave room for cells lighter than the mean.
+constexpr double min_steps_per_contact_gear = 10.0;
+constexpr double min_steps_per_contact_verlet = 4.0;
+
 /// Cross-key rules; `line` gives the line of a key when known.
 void validate_impl(const ExperimentConfig& c, std::string_view source,
                    const std::function<std::uint32_t(std::string_view)>& line) {
@@ -427,7 +433,8 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
     const double side = c.sample.spacing * c.sample.shrink;
     const double m_eff = 0.5 * c.material.density * side * side;
     const double omega = std::sqrt(c.material.kn / m_eff);
-    const double limit = c.run.integrator == Integrator::gear5 ? std::numbers::pi / 10.0 : std::numbers::pi / 4.0;
+    const double limit = std::numbers::pi / (c.run.integrator == Integrator::gear5 ? min_steps_per_contact_gear
+                                                                                    : min_steps_per_contact_verlet);
     if (omega * c.run.dt > limit) {
         fail("run.dt", fmt::format("{} s is unstable for k_n = {} N/m and a mean pair of mass {} kg "
                                    "(contact time {:.4g} s, {:.3g} steps per contact; {} needs at least {:.3g}); "
