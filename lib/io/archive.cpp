@@ -132,6 +132,18 @@ void BinaryReader::finish() const {
     if (pos_ != bytes_.size()) fail(fmt::format("{} payload bytes left unread", bytes_.size() - pos_));
 }
 
-void BinaryReader::fail(std::string_view message) const { throw ArchiveError(fmt::format("{}: {}", name_, message)); }
+void BinaryReader::expect_name(std::string_view name) {
+    std::uint32_t n = 0;
+    raw(&n, sizeof n);
+    std::string stored(checked_count(n, 1), '\0');
+    raw(stored.data(), stored.size());
+    if (stored != name) fail(fmt::format("entry \"{}\" found where \"{}\" was expected", stored, name));
+    entry_ = name;
+}
+
+void BinaryReader::fail(std::string_view message) const {
+    throw ArchiveError(entry_.empty() ? fmt::format("{}: {}", name_, message)
+                                      : fmt::format("{}: entry \"{}\": {}", name_, entry_, message));
+}
 
 }  // namespace gouge::io

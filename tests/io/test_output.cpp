@@ -372,6 +372,46 @@ TEST_CASE("archive: corrupt, truncated and mismatched files give clear errors", 
     CHECK_THROWS_WITH(BinaryReader(dir / "text.bin", "test state", 3), Contains("text.bin: truncated"));
 }
 
+namespace {
+/// The simulation's protocol: named entries.
+struct Named {
+    std::uint64_t step = 0;
+    std::vector<double> x;
+    template <class Archive>
+    void serialize(Archive& ar) {
+        ar("named.step", step);
+        ar("named.x", x);
+    }
+};
+}  // namespace
+
+TEST_CASE("archive: named entries round-trip and are checked by name", "[io][archive]") {
+    Named in{42, {1.0, 2.0, 3.0}};
+    BinaryWriter w("named", 1);
+    w(in);
+    std::string_view label = "tail";
+    w(label, 7.5);
+    Named out;
+    double tail = 0.0;
+    BinaryReader r(w.bytes(), "n.bin", "named", 1);
+    r(out);
+    r(std::string_view("tail"), tail);
+    r.finish();
+    CHECK(out.step == 42);
+    CHECK(out.x == in.x);
+    CHECK(tail == 7.5);
+
+    BinaryReader wrong(w.bytes(), "n.bin", "named", 1);
+    std::uint64_t step = 0;
+    CHECK_THROWS_WITH(wrong("named.time", step),
+                      Contains("n.bin: entry \"named.step\" found where \"named.time\" was expected"));
+    BinaryWriter cut("named", 1);
+    cut("named.step", std::uint64_t{1});
+    cut("named.x", std::uint64_t{5});  // claims 5 doubles, holds none
+    BinaryReader short_reader(cut.bytes(), "n.bin", "named", 1);
+    CHECK_THROWS_WITH(short_reader(out), Contains("n.bin: entry \"named.x\": a stored count of 5 exceeds"));
+}
+
 TEST_CASE("fnv1a64 matches the published test vectors", "[io][archive]") {
     auto h = [](std::string_view s) { return fnv1a64(std::as_bytes(std::span(s.data(), s.size()))); };
     CHECK(h("") == 0xcbf29ce484222325ULL);

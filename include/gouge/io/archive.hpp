@@ -13,6 +13,12 @@
 /// gouge::io::BinaryReader r(path, "gouge-shear checkpoint", 1); r(state); r.finish();
 /// @endcode
 ///
+/// Entries may be named, as in the simulation's protocol (sim/archive.hpp): `ar("sim.step", step)`
+/// stores the name before the value, and reading checks it, so that a checkpoint of another layout
+/// is refused with the name of the first entry that differs. A call with exactly two arguments of
+/// which the first is a string literal, `const char*` or `std::string_view` is a named entry;
+/// anything else is a list of values.
+///
 /// Supported: arithmetic types, enums and other trivially copyable types (raw bytes),
 /// std::string, std::vector<T>, std::array<T, N>, std::pair, fixed-size Eigen matrices,
 /// std::mersenne_twister_engine (through its standard text form), and any type with a member
@@ -31,6 +37,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -55,6 +62,14 @@ template <class Ar, class T>
 concept MemberSerializable = requires(Ar& ar, T& t) { t.serialize(ar); };
 template <class Ar, class T>
 concept FreeSerializable = requires(Ar& ar, T& t) { serialize(ar, t); };
+/// A string literal, `const char*` or `std::string_view` naming an entry.
+template <class T>
+concept EntryName = std::is_same_v<std::decay_t<T>, const char*> || std::is_same_v<std::decay_t<T>, char*> ||
+                    std::is_same_v<std::remove_cvref_t<T>, std::string_view>;
+/// `ar(name, value)`: two arguments, the first a name.
+template <class... T>
+concept NamedEntry = sizeof...(T) == 2 && EntryName<std::tuple_element_t<0, std::tuple<T...>>>;
+
 template <class T>
 struct IsVector : std::false_type {};
 template <class T, class A>
@@ -147,7 +162,11 @@ public:
     /// non-const `serialize` serves both directions).
     template <class... T>
     BinaryWriter& operator()(const T&... values) {
-        (detail::visit(*this, const_cast<T&>(values)), ...);
+        if constexpr (detail::NamedEntry<T...>) {
+            write_entry(values...);
+        } else {
+            (detail::visit(*this, const_cast<T&>(values)), ...);
+        }
         return *this;
     }
 
@@ -164,6 +183,14 @@ public:
     void raw(const void* data, std::size_t size);
 
 private:
+    template <class T>
+    void write_entry(std::string_view name, const T& value) {
+        const auto n = static_cast<std::uint32_t>(name.size());
+        raw(&n, sizeof n);
+        raw(name.data(), name.size());
+        detail::visit(*this, const_cast<T&>(value));
+    }
+
     std::string kind_;
     std::uint32_t version_;
     std::vector<std::byte> payload_;
@@ -182,10 +209,15 @@ public:
     /// Same checks on bytes in memory; `name` stands for the file in messages.
     BinaryReader(std::vector<std::byte> bytes, std::string name, std::string_view kind, std::uint32_t version);
 
-    /// Reads the values in order. Throws ArchiveError when the payload ends early.
+    /// Reads the values in order (a named entry checks its name first). Throws ArchiveError when
+    /// the payload ends early or a name differs.
     template <class... T>
-    BinaryReader& operator()(T&... values) {
-        (detail::visit(*this, values), ...);
+    BinaryReader& operator()(T&&... values) {
+        if constexpr (detail::NamedEntry<T...>) {
+            read_entry(values...);
+        } else {
+            (detail::visit(*this, values), ...);
+        }
         return *this;
     }
 
@@ -200,7 +232,16 @@ public:
     [[noreturn]] void fail(std::string_view message) const;
 
 private:
+    template <class T>
+    void read_entry(std::string_view name, T& value) {
+        expect_name(name);
+        detail::visit(*this, value);
+        entry_ = {};
+    }
+    void expect_name(std::string_view name);
+
     std::string name_;
+    std::string_view entry_;  ///< the named entry being read, for messages
     std::vector<std::byte> bytes_;
     std::size_t pos_ = 0;  ///< read cursor in bytes_
 };
