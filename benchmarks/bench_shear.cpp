@@ -15,7 +15,7 @@
 
 namespace {
 
-constexpr std::uint64_t transient_steps = 20000;  // strain 0.25 at the benchmark's shear rate
+constexpr std::uint64_t transient_steps = 20000;  // strain 0.125 at the benchmark's shear rate
 
 /// A sheared simulation after its transient, built once per (integrator, size).
 template <class Integ>
@@ -27,8 +27,9 @@ gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n) {
     so.nx = n;
     so.ny = n;
     gouge::SimulationParameters p;
-    // 100× the paper's rate so that the transient (strain 0.25) takes 20,000 steps; the cost of a
-    // step depends on the contact network, not on the rate.
+    // 100× the paper's rate so that the transient (strain 0.125) takes 20,000 steps. A step's cost
+    // is set by the contact network; the faster rate only rebuilds the Verlet list more often
+    // (about every 400 steps), so the paper's rate runs slightly faster.
     p.shear_rate = 1.25e-3;
     slot = std::make_unique<gouge::Simulation<gouge::DefaultLaw, Integ>>(gouge::sample::generate(so), p);
     slot->run(transient_steps);

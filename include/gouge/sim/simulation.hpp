@@ -73,6 +73,7 @@ struct ContactRecord {
   double energy = 0;        ///< stored elastic energy
   double px = 0, py = 0;    ///< application point (i's frame of images)
   double nx = 1, ny = 0;    ///< normal, i into j: also the fallback when S vanishes
+  double sx = 0, sy = 0;    ///< while apart: the last separating axis found (0, 0: none yet)
   std::uint8_t active = 0;  ///< 1 when the pair overlaps
   std::uint8_t sliding = 0; ///< 1 at the Coulomb limit
 };
@@ -519,8 +520,8 @@ class Simulation {
         continue;
       }
       const Vec2 pos_i(xi, yi), pos_j(integ_.position(j) - shift, integ_.position(n_ + j));
-      // a pair that was apart last step is usually still separated along its centre line
-      if (rec.active == 0 && separated_along(pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift)) continue;
+      // a pair that was apart last step is usually still separated along a cheap axis
+      if (rec.active == 0 && apart(rec, pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift)) continue;
       std::span<const Vec2> wj = world_[j].vertices();
       if (shift != 0.0) {
         image_.clear();
@@ -603,6 +604,31 @@ class Simulation {
     for (const Vec2& v : a) a_max = std::max(a_max, u.dot(v));
     for (const Vec2& v : b) b_min = std::min(b_min, u.dot(v));
     return a_max < b_min - u.x() * shift;
+  }
+
+  /// For a pair not in contact in the last step: true when an axis separates a from b's image
+  /// (b shifted by −shift in x): the axis that worked last time, the centre line, or an edge
+  /// normal of either polygon. The axis found is kept in rec for the next step.
+  [[nodiscard]] static bool apart(Record& rec, const Vec2& centre_line, std::span<const Vec2> a,
+                                  std::span<const Vec2> b, double shift) noexcept {
+    if ((rec.sx != 0.0 || rec.sy != 0.0) && separated_along({rec.sx, rec.sy}, a, b, shift)) return true;
+    const auto found = [&](const Vec2& u) {
+      rec.sx = u.x();
+      rec.sy = u.y();
+      return true;
+    };
+    if (separated_along(centre_line, a, b, shift)) return found(centre_line);
+    for (std::size_t k = 0; k < a.size(); ++k) {  // outward normals of a's edges
+      const Vec2 e = a[k + 1 == a.size() ? 0 : k + 1] - a[k];
+      const Vec2 u(e.y(), -e.x());
+      if (separated_along(u, a, b, shift)) return found(u);
+    }
+    for (std::size_t k = 0; k < b.size(); ++k) {  // inward normals of b's edges
+      const Vec2 e = b[k + 1 == b.size() ? 0 : k + 1] - b[k];
+      const Vec2 u(-e.y(), e.x());
+      if (separated_along(u, a, b, shift)) return found(u);
+    }
+    return false;
   }
 
   void add_wall_load(std::uint32_t w, const Vec2& f) noexcept {
