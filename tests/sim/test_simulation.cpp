@@ -11,6 +11,8 @@
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 using gouge::Vec2;
@@ -338,4 +340,21 @@ TEST_CASE("K0: profile and affine estimates on prescribed velocity fields", "[si
   CHECK(o.k0_affine == Approx(o.kinetic_translational).epsilon(1e-12));
   sim.reset_profile();
   CHECK(sim.observe().profile_samples == 0);
+}
+
+TEST_CASE("with_default_simulation picks the integrator named in the parameters", "[sim][api]") {
+  gouge::sample::SampleOptions so;
+  so.nx = 6;
+  so.ny = 6;
+  const Sample s = gouge::sample::generate(so);
+  gouge::SimulationParameters p;
+  for (const char* name : {"gear5", "verlet"}) {
+    p.integrator_kind = gouge::integrator_kind_from_string(name);
+    const std::string used = gouge::with_default_simulation(s, p, [](auto& sim) {
+      sim.run(10);
+      return std::string(std::remove_cvref_t<decltype(sim)>::integrator_type::name);
+    });
+    CHECK(used == name);
+  }
+  CHECK_THROWS_WITH(gouge::integrator_kind_from_string("rk4"), Catch::Contains("run.integrator"));
 }

@@ -701,6 +701,19 @@ class Simulation {
   PhaseTimes times_;
 };
 
+/// Builds the default-law Simulation with the integrator params.integrator_kind names and calls
+/// f(simulation&) with it; returns what f returns (both instantiations must return the same type).
+/// This is how a driver turns the run.integrator configuration key into a template argument.
+template <class F>
+decltype(auto) with_default_simulation(const sample::Sample& sample, const SimulationParameters& params, F&& f) {
+  if (params.integrator_kind == IntegratorKind::verlet) {
+    Simulation<DefaultLaw, VelocityVerlet> sim(sample, params);
+    return f(sim);
+  }
+  Simulation<DefaultLaw, Gear5> sim(sample, params);
+  return f(sim);
+}
+
 extern template class Simulation<DefaultLaw, Gear5>;
 extern template class Simulation<DefaultLaw, VelocityVerlet>;
 
