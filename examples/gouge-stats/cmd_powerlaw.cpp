@@ -15,7 +15,7 @@ namespace {
 
 struct PowerlawArgs {
   std::string file, column;
-  bool discrete = false, compare = false;
+  bool discrete = false, compare = false, scan = false;
   std::optional<double> xmin;
   double scale = 1.0;
   std::size_t bootstrap = 0;
@@ -80,6 +80,12 @@ void run(const PowerlawArgs& a, const Output& out) {
     }
     j["compare"] = tests;
   }
+  if (a.scan) {
+    nlohmann::json curve = nlohmann::json::array();
+    for (const auto& p : scan_xmin(values, a.discrete))
+      curve.push_back({{"xmin", p.xmin}, {"alpha", p.alpha}, {"sigma", p.sigma}, {"ks_distance", p.ks_distance}, {"n_tail", p.n_tail}});
+    j["scan"] = curve;
+  }
   out.print(j);
 }
 
@@ -98,6 +104,7 @@ void run(const PowerlawArgs& a, const Output& out) {
       sub.add_option("--seed", a->seed, "Bootstrap seed");
       sub.add_flag("--compare", a->compare, "Likelihood-ratio tests against exponential, stretched exponential, "
                                             "log-normal and truncated power law");
+      sub.add_flag("--scan", a->scan, "Also print the exponent-against-xmin curve (key scan)");
       auto out = add_output_options(sub);
       sub.callback([a, out] { run(*a, *out); });
     },

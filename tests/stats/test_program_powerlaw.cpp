@@ -80,6 +80,15 @@ TEST_CASE("gouge-stats powerlaw: JSON keys and the reference fit") {
   const auto fixed = run("powerlaw " + data("continuous_data.txt") + " --xmin 2 --json");
   REQUIRE(fixed.status == 0);
   CHECK(nlohmann::json::parse(fixed.out).at("xmin").get<double>() == 2.0);
+  // The exponent-against-xmin curve contains the chosen fit.
+  const auto scan = run("powerlaw " + data("blackouts.txt") + " --scale 1e-3 --scan --json");
+  REQUIRE(scan.status == 0);
+  const auto js = nlohmann::json::parse(scan.out);
+  bool found = false;
+  for (const auto& point : js.at("scan"))
+    found = found || (point.at("xmin").get<double>() == 230.0 && point.at("alpha").get<double>() == js.at("alpha").get<double>());
+  CHECK(found);
+  CHECK(js.at("scan").size() > 100);
   // Human-readable output without --json.
   const auto human = run("powerlaw " + data("karate.dat"));
   CHECK(human.status == 0);
