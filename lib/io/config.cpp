@@ -86,7 +86,7 @@ constexpr Range positive{0.0, true};
 constexpr Range non_negative{0.0, false};
 
 /// How a value is written in the TOML text.
-enum class Kind { integer, number, choice, orientation };
+enum class Kind { integer, number, choice, orientation, number_or_name };
 
 struct Field {
     std::string_view name;
@@ -152,15 +152,17 @@ Field choice(std::string_view name, std::string_view meaning, Names<E, N> names,
             }};
 }
 
-constexpr Names<Damping, 3> damping_names{{{"calibrated", Damping::calibrated},
+constexpr Names<Damping, 4> damping_names{{{"calibrated", Damping::calibrated},
                                            {"paper-literal", Damping::paper_literal},
-                                           {"explicit", Damping::explicit_value}}};
+                                           {"explicit", Damping::explicit_value},
+                                           {"rate", Damping::rate}}};
 
 std::optional<double> preset_restitution(Damping d) {
     switch (d) {
         case Damping::calibrated: return calibrated_restitution_n;
         case Damping::paper_literal: return paper_restitution_n;
-        case Damping::explicit_value: break;
+        case Damping::explicit_value:
+        case Damping::rate: break;
     }
     return std::nullopt;
 }
@@ -175,10 +177,15 @@ Field with_effect(Field field, Effect effect) {
     return field;
 }
 
-/// A restitution_n given without a preset: label it explicit unless it is the preset's value.
-void mark_explicit(ExperimentConfig& c) {
-    if (auto r = preset_restitution(c.material.damping); r && *r != c.material.restitution_n) {
+/// A restitution_n or damping_n given without material.damping: label the damping accordingly
+/// (a restitution_n equal to the current preset's value keeps the preset).
+void mark_damping(ExperimentConfig& c, std::string_view key) {
+    if (key == "material.damping_n") {
+        c.material.damping = Damping::rate;
+    } else if (auto r = preset_restitution(c.material.damping);
+               c.material.damping == Damping::rate || (r && *r != c.material.restitution_n)) {
         c.material.damping = Damping::explicit_value;
+        c.material.damping_n = 0.0;
     }
 }
 
@@ -236,10 +243,11 @@ const std::vector<Field>& schema() {
         number("material.friction", "-", "Coulomb friction coefficient mu", non_negative,
                [](auto& c) -> auto& { return c.material.friction; }),
         with_effect(choice("material.damping",
-                           "damping preset: \"calibrated\" (eps_n = 0.5), \"paper-literal\" (0.9875) or \"explicit\"",
+                           "damping: \"calibrated\" (eps_n = 0.5), \"paper-literal\" (0.9875), \"explicit\" (restitution_n) or \"rate\" (damping_n)",
                            damping_names, [](auto& c) -> auto& { return c.material.damping; }),
                     [](ExperimentConfig& c) {
                         if (auto r = preset_restitution(c.material.damping)) c.material.restitution_n = *r;
+                        if (c.material.damping != Damping::rate) c.material.damping_n = 0.0;
                     }),
         Field{"material.restitution_n", "-",
               "normal restitution coefficient eps_n of a mean pair, (0, 1]; given alone it means "
@@ -251,8 +259,26 @@ const std::vector<Field>& schema() {
                   c.material.restitution_n = x;
               },
               [](const ExperimentConfig& c) { return format_number(c.material.restitution_n); }},
-        number("material.restitution_t_over_n", "-", "tangential to normal restitution eps_t/eps_n", positive,
-               [](auto& c) -> auto& { return c.material.restitution_t_over_n; }),
+        number("material.damping_n", "1/s", "normal damping rate nu_n when damping = \"rate\" (else 0); given alone it "
+               "means damping = \"rate\"",
+               non_negative, [](auto& c) -> auto& { return c.material.damping_n; }),
+        Field{"material.restitution_t_over_n", "-",
+              "eps_t/eps_n, or \"derived\": nu_t = nu_n k_t/k_n (the paper's rule; 1.0053 at eps_n = 0.9875)",
+              Kind::number_or_name,
+              [](ExperimentConfig& c, const Value& v) {
+                  if (const auto* s = std::get_if<std::string>(&v)) {
+                      if (*s != "derived") throw FieldError{fmt::format("expected a number or \"derived\", got {}", quote(*s))};
+                      c.material.restitution_t_over_n.reset();
+                      return;
+                  }
+                  const double x = as_number(v);
+                  positive.check(x);
+                  c.material.restitution_t_over_n = x;
+              },
+              [](const ExperimentConfig& c) {
+                  return c.material.restitution_t_over_n ? format_number(*c.material.restitution_t_over_n)
+                                                         : quote("derived");
+              }},
 
         number("run.dt", "s", "time step", positive, [](auto& c) -> auto& { return c.run.dt; }),
         number("run.shear_rate", "1/s", "shear rate gamma-dot of the walls", positive,
@@ -322,11 +348,12 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 /// Names of the paper's symbols that users type instead of our keys.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 8> aliases{{{"mu", "material.friction"},
+constexpr std::array<std::pair<std::string_view, std::string_view>, 9> aliases{{{"mu", "material.friction"},
                                                                                  {"rho", "material.density"},
                                                                                  {"k_n", "material.kn"},
                                                                                  {"epsilon_n", "material.restitution_n"},
                                                                                  {"eps_n", "material.restitution_n"},
+                                                                                 {"nu_n", "material.damping_n"},
                                                                                  {"gamma_dot", "run.shear_rate"},
                                                                                  {"timestep", "run.dt"},
                                                                                  {"gamma", "run.strain"}}};
@@ -424,10 +451,20 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
                          "\"explicit\" or drop one of the two",
                          c.material.restitution_n, find_field("material.damping")->get(c), *r));
     }
-    const double eps_t = c.material.restitution_n * c.material.restitution_t_over_n;
-    if (eps_t > 1.0) {
-        fail("material.restitution_t_over_n",
-             fmt::format("eps_t = eps_n * restitution_t_over_n = {} must not exceed 1", eps_t));
+    if (c.material.damping == Damping::rate && !(c.material.damping_n > 0.0)) {
+        fail("material.damping_n", "material.damping = \"rate\" needs material.damping_n > 0 (1/s)");
+    }
+    if (c.material.damping != Damping::rate && c.material.damping_n != 0.0) {
+        fail("material.damping_n", fmt::format("{} 1/s conflicts with material.damping = {}; set material.damping = "
+                                               "\"rate\" or drop material.damping_n",
+                                               c.material.damping_n, find_field("material.damping")->get(c)));
+    }
+    if (const auto ratio = c.material.restitution_t_over_n; ratio && c.material.damping != Damping::rate) {
+        const double eps_t = c.material.restitution_n * *ratio;
+        if (eps_t > 1.0) {
+            fail("material.restitution_t_over_n",
+                 fmt::format("eps_t = eps_n * restitution_t_over_n = {} must not exceed 1", eps_t));
+        }
     }
     // Stability of the time step for the mean pair of cells (the simulation checks exact masses).
     const double side = c.sample.spacing * c.sample.shrink;
@@ -518,7 +555,9 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
         } catch (const FieldError& e) {
             throw ConfigError(source, name, line_of(*node), e.message);
         }
-        if (name == "material.restitution_n" && !lines.contains("material.damping")) mark_explicit(c);
+        if ((name == "material.restitution_n" || name == "material.damping_n") && !lines.contains("material.damping")) {
+            mark_damping(c, name);
+        }
     }
     resolve(c);
     validate_impl(c, source, [&](std::string_view key) {
@@ -553,7 +592,7 @@ void apply_override(ExperimentConfig& config, std::string_view assignment) {
     } catch (const FieldError& e) {
         throw ConfigError(source, name, 0, e.message);
     }
-    if (name == "material.restitution_n") mark_explicit(updated);
+    if (name == "material.restitution_n" || name == "material.damping_n") mark_damping(updated, name);
     resolve(updated);
     validate_impl(updated, source, [](std::string_view) { return 0U; });
     config = updated;

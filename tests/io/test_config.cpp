@@ -49,6 +49,7 @@ ExperimentConfig non_default() {
     c.material.friction = 5.0;
     c.material.damping = Damping::explicit_value;
     c.material.restitution_n = 0.7;
+    c.material.restitution_t_over_n = 1.0053;
     c.run.dt = 0.0025;
     c.run.steps = 12345;
     c.run.strain = 12345 * c.run.dt * c.run.shear_rate;
@@ -75,7 +76,7 @@ TEST_CASE("the embedded default is the paper's 16x16 isotropic experiment", "[io
     CHECK(c.material.kn == 400.0);
     CHECK(c.material.density == 10.0);
     CHECK(c.material.kt_over_kn == 1.0 / 3.0);
-    CHECK(c.material.restitution_t_over_n == 1.0053);
+    CHECK(!c.material.restitution_t_over_n.has_value());  // nu_t = nu_n k_t/k_n
     CHECK(c.material.restitution_n == calibrated_restitution_n);
     CHECK(c.run.dt == 0.005);
     CHECK(c.run.shear_rate == 1.25e-5);
@@ -127,6 +128,11 @@ TEST_CASE("keys not given keep their defaults; orientation and presets", "[io][c
     const auto explicit_eps = parse_config("[material]\nrestitution_n = 0.8\n", "a.toml");
     CHECK(explicit_eps.material.damping == Damping::explicit_value);
     CHECK(explicit_eps.material.restitution_n == 0.8);
+    const auto rate = parse_config("[material]\ndamping_n = 3.5\nrestitution_t_over_n = 1.0\n", "a.toml");
+    CHECK(rate.material.damping == Damping::rate);
+    CHECK(rate.material.damping_n == 3.5);
+    CHECK(rate.material.restitution_t_over_n == 1.0);
+    CHECK(parse_config(to_toml(rate), "r.toml") == rate);
     const auto steps = parse_config("[run]\nsteps = 2000\n", "a.toml");
     CHECK(total_steps(steps) == 2000);
     CHECK(steps.run.strain == 2000 * 0.005 * 1.25e-5);
@@ -174,8 +180,14 @@ TEST_CASE("configuration errors name the source, line, key and what was expected
     SECTION("cross-key rules") {
         CHECK_THAT(parse_error("[material]\ndamping = \"paper-literal\"\nrestitution_n = 0.5\n"),
                    Contains("exp.toml:3: material.restitution_n: 0.5 conflicts with material.damping = \"paper-literal\""));
-        CHECK_THAT(parse_error("[material]\nrestitution_n = 1.0\n"),
+        CHECK_THAT(parse_error("[material]\nrestitution_n = 1.0\nrestitution_t_over_n = 1.0053\n"),
                    Contains("material.restitution_t_over_n: eps_t = eps_n * restitution_t_over_n = 1.0053 must not exceed 1"));
+        CHECK_THAT(parse_error("[material]\ndamping = \"rate\"\n"),
+                   Contains("material.damping_n: material.damping = \"rate\" needs material.damping_n > 0"));
+        CHECK_THAT(parse_error("[material]\ndamping = \"explicit\"\ndamping_n = 2.0\n"),
+                   Contains("exp.toml:3: material.damping_n: 2 1/s conflicts with material.damping = \"explicit\""));
+        CHECK_THAT(parse_error("[material]\nrestitution_t_over_n = \"auto\"\n"),
+                   Contains("material.restitution_t_over_n: expected a number or \"derived\", got \"auto\""));
         CHECK_THAT(parse_error("[events]\nprofile_bins = 17\n"), Contains("events.profile_bins: 17 bins exceed sample.ny = 16"));
     }
     SECTION("an unstable time step says which one would do") {
@@ -243,8 +255,16 @@ TEST_CASE("overrides are typed by the schema", "[io][config]") {
     CHECK(c.material.restitution_n == paper_restitution_n);
     apply_override(c, "material.restitution_n=0.7");
     CHECK(c.material.damping == Damping::explicit_value);
+    apply_override(c, "material.damping_n=4");
+    CHECK(c.material.damping == Damping::rate);
+    CHECK(c.material.damping_n == 4.0);
+    apply_override(c, "material.restitution_t_over_n=1.0053");
+    CHECK(c.material.restitution_t_over_n == 1.0053);
+    apply_override(c, "material.restitution_t_over_n=derived");
+    CHECK(!c.material.restitution_t_over_n);
     apply_override(c, "material.damping=calibrated");
     CHECK(c.material.restitution_n == calibrated_restitution_n);
+    CHECK(c.material.damping_n == 0.0);
     CHECK(parse_config(to_toml(c), "x") == c);
 }
 
@@ -253,6 +273,7 @@ TEST_CASE("override errors name --set and the key", "[io][config]") {
     CHECK_THAT(override_error("material.kn=-3"), Contains("--set: material.kn: expected a value > 0, got -3"));
     CHECK_THAT(override_error("sample.nx=abc"), Contains("--set: sample.nx: expected an integer, got the string \"abc\""));
     CHECK_THAT(override_error("sample.nx=1e3"), Contains("--set: sample.nx: expected an integer, got 1000"));
+    CHECK_THAT(override_error("material.nu_n=0.5"), Contains("did you mean \"material.damping_n\"?"));
     CHECK_THAT(override_error("material.mu=0.5"), Contains("--set: material.mu: unknown key; did you mean \"material.friction\"?"));
     CHECK_THAT(override_error("run.wall_mode=top"), Contains("expected one of \"symmetric\", \"bottom-fixed\""));
     CHECK_THAT(override_error("sample.spacing=0.01"), Contains("--set: run.dt:"));

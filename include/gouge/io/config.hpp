@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -46,8 +47,9 @@ enum class Integrator { gear5, verlet };
 enum class GearC0 { three_sixteenths, three_twentieths };
 /// How the wall layers move: both at ±γ̇h/2, or the bottom fixed and the top at γ̇h.
 enum class WallMode { symmetric, bottom_fixed };
-/// Damping preset: the calibrated ε_n, the paper's literal ε_n, or an explicit value.
-enum class Damping { calibrated, paper_literal, explicit_value };
+/// Damping preset: the calibrated ε_n, the paper's literal ε_n, an explicit ε_n, or the rate ν_n
+/// given directly.
+enum class Damping { calibrated, paper_literal, explicit_value, rate };
 /// Reference level K0 of the avalanche threshold: measured steady velocity profile, or the
 /// affine profile γ̇(y − y_mid).
 enum class K0Method { profile, affine };
@@ -74,9 +76,11 @@ struct MaterialConfig {
     double kn = 400.0;                    ///< normal stiffness k_n (N/m)
     double kt_over_kn = 1.0 / 3.0;        ///< k_t/k_n
     double friction = 0.5;                ///< Coulomb coefficient μ, ≥ 0
-    Damping damping = Damping::calibrated;   ///< where restitution_n comes from
-    double restitution_n = calibrated_restitution_n;  ///< ε_n in use, (0, 1]; equals the preset's value unless damping is explicit_value
-    double restitution_t_over_n = 1.0053; ///< ε_t/ε_n (ε_t must stay in (0, 1])
+    Damping damping = Damping::calibrated;   ///< where the normal damping comes from
+    double restitution_n = calibrated_restitution_n;  ///< ε_n, (0, 1]; the preset's value for calibrated / paper_literal; unused for rate
+    double damping_n = 0.0;               ///< ν_n (1/s) when damping is rate, else 0
+    /// ε_t/ε_n; empty ("derived"): ν_t = ν_n k_t/k_n, the paper's rule, which gives ≈ 1.0053 at ε_n = 0.9875.
+    std::optional<double> restitution_t_over_n;
 
     /// Field-wise equality.
     friend bool operator==(const MaterialConfig&, const MaterialConfig&) = default;
