@@ -297,6 +297,8 @@ const std::vector<Field>& schema() {
         choice("run.wall_mode", "\"symmetric\" (walls at +-v/2) or \"bottom-fixed\" (top at v)",
                Names<WallMode, 2>{{{"symmetric", WallMode::symmetric}, {"bottom-fixed", WallMode::bottom_fixed}}},
                [](auto& c) -> auto& { return c.run.wall_mode; }),
+        number("run.skin", "-", "Verlet-list skin in units of the mean cell size l (speed only)", positive,
+               [](auto& c) -> auto& { return c.run.skin; }),
 
         integer("output.timeseries_every", "steps", "steps between rows of timeseries.csv", 1, max_i64,
                 [](auto& c) -> auto& { return c.output.timeseries_every; }),

@@ -95,6 +95,7 @@ struct RunConfig {
     Integrator integrator = Integrator::gear5; ///< time integrator
     GearC0 gear_c0 = GearC0::three_sixteenths; ///< Gear corrector c0
     WallMode wall_mode = WallMode::symmetric;  ///< wall motion
+    double skin = 0.1;                         ///< Verlet-list skin in units of the mean cell size ℓ
 
     /// Field-wise equality.
     friend bool operator==(const RunConfig&, const RunConfig&) = default;
