@@ -66,11 +66,12 @@ struct CoulombSpringDashpotTangential {
   };
   /// Tangential force on i, the new history and whether the contact slides.
   struct Result {
-    double ft;
-    History history;
-    bool sliding;
+    double ft;        ///< tangential force on i along t
+    History history;  ///< new history
+    bool sliding;     ///< at the Coulomb limit
   };
 
+  /// Tangential force for the contact `in` with total normal force fn and old history h.
   [[nodiscard]] Result force(const ContactInput& in, double fn, const History& h) const noexcept {
     const double xi_trial = h.xi + in.vt * in.dt;
     const double ft_trial = -kt * xi_trial - in.m_eff * nu_t * in.vt;
@@ -87,10 +88,11 @@ struct CoulombSpringDashpotTangential {
 /// (History, force(in, fn, history) -> {ft, history, sliding}, energy(history)).
 template <class N, class T>
 struct ComposedLaw {
-  using History = typename T::History;
-  N normal{};
-  T tangential{};
+  using History = typename T::History;  ///< the tangential part's history
+  N normal{};                           ///< normal part
+  T tangential{};                       ///< tangential part
 
+  /// ContactLaw evaluation: normal force, then tangential force limited by it.
   [[nodiscard]] ContactResult<History> evaluate(const ContactInput& in, const History& h) const noexcept {
     const double fn = normal.force(in);
     const auto t = tangential.force(in, fn, h);

@@ -38,7 +38,9 @@ class Gear5 {
     for (auto& r : r_) r.assign(n, 0.0);
   }
 
+  /// Number of degrees of freedom.
   [[nodiscard]] std::size_t size() const noexcept { return r_[0].size(); }
+  /// Time step (s).
   [[nodiscard]] double dt() const noexcept { return dt_; }
   /// The corrector coefficients c_0..c_5.
   [[nodiscard]] const std::array<double, 6>& coefficients() const noexcept { return c_; }
@@ -87,8 +89,11 @@ class Gear5 {
     }
   }
 
+  /// Position of DOF k.
   [[nodiscard]] double position(std::size_t k) const noexcept { return r_[0][k]; }
+  /// Velocity of DOF k (predicted between predict() and correct()).
   [[nodiscard]] double velocity(std::size_t k) const noexcept { return r_[1][k] * inv_dt_; }
+  /// All positions, DOF order.
   [[nodiscard]] std::span<const double> positions() const noexcept { return r_[0]; }
 
   /// Shifts the position of DOF k by dx (e.g. re-wrapping a periodic coordinate).

@@ -33,7 +33,9 @@ class VelocityVerlet {
     vp_.assign(n, 0.0);
   }
 
+  /// Number of degrees of freedom.
   [[nodiscard]] std::size_t size() const noexcept { return x_.size(); }
+  /// Time step (s).
   [[nodiscard]] double dt() const noexcept { return dt_; }
 
   /// Drift to t + Δt and half kick; velocity() then reports the predictor v + aΔt.
@@ -69,8 +71,11 @@ class VelocityVerlet {
   /// Sets the acceleration remembered from the last step (initial forces).
   void set_acceleration(std::size_t k, double a) noexcept { a_[k] = a; }
 
+  /// Position of DOF k.
   [[nodiscard]] double position(std::size_t k) const noexcept { return x_[k]; }
+  /// Velocity of DOF k (predicted between predict() and correct()).
   [[nodiscard]] double velocity(std::size_t k) const noexcept { return vp_[k]; }
+  /// All positions, DOF order.
   [[nodiscard]] std::span<const double> positions() const noexcept { return x_; }
 
   /// Shifts the position of DOF k by dx.

@@ -15,6 +15,7 @@ namespace gouge {
 struct NeighborPair {
   std::uint32_t i;  ///< first particle (smaller index)
   std::uint32_t j;  ///< second particle
+  /// Same pair.
   friend bool operator==(const NeighborPair&, const NeighborPair&) = default;
   /// Lexicographic (i, j) order: the order of every list this module makes.
   friend bool operator<(const NeighborPair& a, const NeighborPair& b) noexcept {
@@ -56,7 +57,9 @@ class VerletList {
   [[nodiscard]] std::span<const NeighborPair> pairs() const noexcept { return pairs_; }
   /// Number of builds so far.
   [[nodiscard]] std::uint64_t builds() const noexcept { return builds_; }
+  /// Skin (m).
   [[nodiscard]] double skin() const noexcept { return skin_; }
+  /// Period in x (m).
   [[nodiscard]] double width() const noexcept { return width_; }
 
   /// Visits the state (reference configuration, pair list, build count) for checkpoints.

@@ -82,10 +82,10 @@ struct ContactRecord {
 template <ContactLaw Law = DefaultLaw, Integrator Integ = Gear5>
 class Simulation {
  public:
-  using law_type = Law;
-  using integrator_type = Integ;
-  using History = typename Law::History;
-  using Record = ContactRecord<History>;
+  using law_type = Law;                   ///< the contact law
+  using integrator_type = Integ;          ///< the integrator
+  using History = typename Law::History;  ///< per-contact history of the law
+  using Record = ContactRecord<History>;  ///< per-pair record
 
   /// Builds the simulation from a sample (particles at rest, walls moving) with a given law.
   /// Throws std::invalid_argument naming the parameter when a parameter is out of range, when
@@ -147,7 +147,9 @@ class Simulation {
 
   // ---- global quantities ------------------------------------------------------------------
 
+  /// Steps done since the start.
   [[nodiscard]] std::uint64_t steps() const noexcept { return step_; }
+  /// Simulated time t = steps × Δt (s).
   [[nodiscard]] double time() const noexcept { return static_cast<double>(step_) * params_.dt; }
   /// γ = (v_top − v_bottom) t / h.
   [[nodiscard]] double strain() const noexcept {
@@ -161,8 +163,11 @@ class Simulation {
   [[nodiscard]] double top_line() const noexcept { return y_bottom_ + gap_; }
   /// Period L_x (m).
   [[nodiscard]] double width() const noexcept { return width_; }
+  /// The parameters the simulation was built with.
   [[nodiscard]] const SimulationParameters& parameters() const noexcept { return params_; }
+  /// The contact law in use (for the default law: its resolved k_n, ν_n, k_t, ν_t, μ).
   [[nodiscard]] const Law& law() const noexcept { return law_; }
+  /// Horizontal velocities of the two wall layers (m/s).
   [[nodiscard]] const WallVelocities& wall_velocities() const noexcept { return walls_; }
   /// Mean particle size ℓ̄ = √(mean cell area) (m).
   [[nodiscard]] double mean_size() const noexcept { return mean_size_; }
@@ -246,16 +251,23 @@ class Simulation {
 
   // ---- particles ----------------------------------------------------------------------------
 
+  /// Number of particles (bulk and wall), in sample order.
   [[nodiscard]] std::size_t size() const noexcept { return n_; }
+  /// Number of bulk (free) particles.
   [[nodiscard]] std::size_t bulk_count() const noexcept { return n_bulk_; }
+  /// Bulk or which wall layer particle k belongs to.
   [[nodiscard]] sample::Kind kind(std::size_t k) const noexcept { return kind_[k]; }
+  /// Mass ρA of particle k (kg per unit thickness).
   [[nodiscard]] double mass(std::size_t k) const noexcept { return mass_[k]; }
+  /// Moment of inertia about the centroid ρ∫r² dA (kg m²).
   [[nodiscard]] double inertia(std::size_t k) const noexcept { return inertia_[k]; }
   /// Centre of mass (x unwrapped: add any multiple of the width).
   [[nodiscard]] Vec2 position(std::size_t k) const noexcept { return {integ_.position(k), integ_.position(n_ + k)}; }
   /// Orientation θ, which is also the accumulated rotation since the start (rad, not wrapped).
   [[nodiscard]] double rotation(std::size_t k) const noexcept { return integ_.position(2 * n_ + k); }
+  /// Velocity of particle k (m/s).
   [[nodiscard]] Vec2 velocity(std::size_t k) const noexcept { return {integ_.velocity(k), integ_.velocity(n_ + k)}; }
+  /// Angular velocity ω of particle k (rad/s).
   [[nodiscard]] double angular_velocity(std::size_t k) const noexcept { return integ_.velocity(2 * n_ + k); }
   /// Net contact force on particle k in the last step (N/m).
   [[nodiscard]] Vec2 force(std::size_t k) const noexcept { return {force_[k], force_[n_ + k]}; }
@@ -302,6 +314,7 @@ class Simulation {
   }
   /// The candidate pairs and their records (same order; records with active = 0 are not contacts).
   [[nodiscard]] std::span<const NeighborPair> pairs() const noexcept { return list_.pairs(); }
+  /// Records parallel to pairs().
   [[nodiscard]] std::span<const Record> records() const noexcept { return records_; }
 
   // ---- checkpoints --------------------------------------------------------------------------
