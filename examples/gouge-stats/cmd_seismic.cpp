@@ -86,7 +86,8 @@ struct MagnitudeOptions {
 void add_magnitude_options(CLI::App& sub, MagnitudeOptions& o) {
   sub.add_option("file", o.file, "Magnitudes: one a line, or CSV (see --column)")->required();
   sub.add_option("--column", o.column, "CSV column of the magnitudes (default: 'magnitude', else the first numeric column)");
-  sub.add_option("--mc", o.mc, "Completeness magnitude: a number, 'maxc' (maximum curvature) or 'stability'")
+  sub.add_option("--mc", o.mc,
+                 "Completeness magnitude: a number, 'maxc' (maximum curvature) or 'stability' (both on the dm grid, 0.1 if dm = 0)")
       ->check([](const std::string& s) {
         return s == "maxc" || s == "stability" || parse_number(s) ? std::string{}
                                                                   : "expected a number, maxc or stability";
