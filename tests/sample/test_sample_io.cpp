@@ -5,9 +5,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using gouge::Vec2;
@@ -153,4 +157,44 @@ TEST_CASE("orientation text: H, V or degrees") {
     CAPTURE(bad);
     REQUIRE_THROWS_WITH(gouge::sample::parse_orientation(bad), Contains("orientation: expected H, V or an angle"));
   }
+}
+
+TEST_CASE("randomly damaged files are read or refused, never anything else") {
+  SampleOptions o;
+  o.nx = 4, o.ny = 3, o.lambda = 2.0, o.orientation_deg = 20;
+  const fs::path good = scratch("mutate_base.txt");
+  gouge::sample::write_sample(gouge::sample::generate(o), good);
+  std::ostringstream buffer;
+  buffer << std::ifstream(good, std::ios::binary).rdbuf();
+  const std::string base = buffer.str();
+  std::mt19937_64 rng(12345);
+  const std::string alphabet = "0123456789 .-+eE\n#xn\t";
+  int refused = 0, accepted = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<char> bytes(base.begin(), base.end());
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits && !bytes.empty(); ++e) {
+      const auto at = static_cast<std::ptrdiff_t>(rng() % bytes.size());
+      const char c = alphabet[rng() % alphabet.size()];
+      switch (rng() % 3) {
+        case 0: bytes[static_cast<std::size_t>(at)] = c; break;  // replace a byte
+        case 1:                                                  // delete a few
+          bytes.erase(bytes.begin() + at, bytes.begin() + std::min<std::ptrdiff_t>(std::ssize(bytes), at + 1 + static_cast<std::ptrdiff_t>(rng() % 8)));
+          break;
+        default: bytes.insert(bytes.begin() + at, c); break;  // insert one
+      }
+    }
+    const std::string text(bytes.begin(), bytes.end());
+    const fs::path p = write_text("mutated.txt", text);
+    try {
+      const Sample s = gouge::sample::read_sample(p);
+      REQUIRE(gouge::sample::validation_problem(s).empty());
+      ++accepted;
+    } catch (const std::runtime_error& err) {
+      REQUIRE(std::string(err.what()).rfind(p.string() + ":", 0) == 0);  // "file:line: ..."
+      ++refused;
+    }
+  }
+  REQUIRE(refused > 100);  // most damage is caught...
+  REQUIRE(accepted > 0);   // ...and some is harmless (a changed digit, a comment)
 }
