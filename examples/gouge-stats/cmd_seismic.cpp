@@ -88,12 +88,13 @@ void add_magnitude_options(CLI::App& sub, MagnitudeOptions& o) {
   sub.add_option("--column", o.column, "CSV column of the magnitudes (default: 'magnitude', else the first numeric column)");
   sub.add_option("--mc", o.mc,
                  "Completeness magnitude: a number, 'maxc' (maximum curvature) or 'stability' (both on the dm grid, 0.1 if dm = 0)")
+      ->capture_default_str()
       ->check([](const std::string& s) {
         return s == "maxc" || s == "stability" || parse_number(s) ? std::string{}
                                                                   : "expected a number, maxc or stability";
       });
-  sub.add_option("--mc-correction", o.correction, "Added to Mc by maximum curvature (0.2 is usual)");
-  sub.add_option("--dm", o.dm, "Magnitude bin width; 0 for continuous magnitudes")->check(CLI::NonNegativeNumber);
+  sub.add_option("--mc-correction", o.correction, "Added to Mc by maximum curvature (0.2 is usual)")->capture_default_str();
+  sub.add_option("--dm", o.dm, "Magnitude bin width; 0 for continuous magnitudes")->capture_default_str()->check(CLI::NonNegativeNumber);
 }
 
 std::vector<double> read_magnitudes(const MagnitudeOptions& o) {
@@ -117,6 +118,7 @@ void setup_bvalue(CLI::App& sub) {
   sub.add_option("--dmc", o->dmc, "Minimum magnitude difference for the positive methods (default: dm)")
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--method", o->method, "Estimator")
+      ->capture_default_str()
       ->check(CLI::IsMember({"classic", "utsu", "positive", "more-positive"}));
   auto out = add_output_options(sub);
   sub.callback([o, out] {
