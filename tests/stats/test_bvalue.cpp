@@ -218,3 +218,29 @@ TEST_CASE("conditional probabilities: Bayes equals direct counting, planted log 
   CHECK(flat.x_given_a.mean == Approx(0.6).margin(0.01));
   CHECK_THROWS_AS(gs::conditional_probabilities(x, std::vector<std::uint8_t>(n, 0), 20), std::invalid_argument);
 }
+
+TEST_CASE("conditional probabilities end to end: a planted dependence on F_s/F_n in a time series") {
+  // Intervals of 10 time units (strain rate 1e-3, dgamma 0.01); F_s/F_n = v_k at the end of interval k,
+  // and interval k + 1 starts an avalanche with probability q log10(v_k) + r.
+  gs::Rng rng(31);
+  const std::size_t n = 20000;
+  const double q_true = 0.4, r_true = 0.1;
+  std::vector<double> v(n), t, g, fs, fn, starts;
+  for (double& x : v) x = 1.0 + 9.0 * gs::uniform01(rng);
+  for (std::size_t i = 0; i <= 10 * n; ++i) {
+    const auto k = i == 0 ? 0 : (i - 1) / 10;  // the sample at t = 10(k+1) closes interval k
+    t.push_back(static_cast<double>(i)), g.push_back(1e-3 * static_cast<double>(i));
+    fs.push_back(0.1 * v[k]), fn.push_back(0.1);
+  }
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    if (gs::uniform01(rng) < q_true * std::log10(v[k]) + r_true) starts.push_back(10.0 * static_cast<double>(k + 1) + 5.0);
+  const gs::RunSeries run{t, g, fs, fn, starts};
+  const auto s = gs::interval_series(run, 0.01, gs::ConditionVariable::friction);
+  REQUIRE(s.x.size() == n);
+  CHECK(s.x[7] == Approx(v[7]));
+  CHECK(static_cast<std::size_t>(std::accumulate(s.starts.begin(), s.starts.end(), 0)) == starts.size());
+  const auto c = gs::conditional_probabilities(s.x, s.starts, 10);
+  CHECK(c.n_avalanche == starts.size());
+  CHECK(c.q == Approx(q_true).margin(0.05));
+  CHECK(c.r == Approx(r_true).margin(0.05));
+}
