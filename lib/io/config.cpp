@@ -289,13 +289,13 @@ const std::vector<Field>& schema() {
         integer("run.steps", "-", "total steps; overrides run.strain when > 0", 0, max_i64,
                 [](auto& c) -> auto& { return c.run.steps; }),
         choice("run.integrator", "time integrator: \"gear5\" (Gear predictor-corrector) or \"verlet\"",
-               Names<Integrator, 2>{{{"gear5", Integrator::gear5}, {"verlet", Integrator::verlet}}},
+               Names<IntegratorKind, 2>{{{"gear5", IntegratorKind::gear5}, {"verlet", IntegratorKind::verlet}}},
                [](auto& c) -> auto& { return c.run.integrator; }),
         choice("run.gear_c0", "Gear corrector coefficient c0: \"3/16\" or \"3/20\"",
                Names<GearC0, 2>{{{"3/16", GearC0::three_sixteenths}, {"3/20", GearC0::three_twentieths}}},
                [](auto& c) -> auto& { return c.run.gear_c0; }),
         choice("run.wall_mode", "\"symmetric\" (walls at +-v/2) or \"bottom-fixed\" (top at v)",
-               Names<WallMode, 2>{{{"symmetric", WallMode::symmetric}, {"bottom-fixed", WallMode::bottom_fixed}}},
+               Names<WallMotion, 2>{{{"symmetric", WallMotion::symmetric}, {"bottom-fixed", WallMotion::bottom_fixed}}},
                [](auto& c) -> auto& { return c.run.wall_mode; }),
         number("run.skin", "-", "Verlet-list skin in units of the mean cell size l (speed only)", positive,
                [](auto& c) -> auto& { return c.run.skin; }),
@@ -472,7 +472,7 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
     const double side = c.sample.spacing * c.sample.shrink;
     const double m_eff = 0.5 * c.material.density * side * side;
     const double omega = std::sqrt(c.material.kn / m_eff);
-    const double limit = std::numbers::pi / (c.run.integrator == Integrator::gear5 ? min_steps_per_contact_gear
+    const double limit = std::numbers::pi / (c.run.integrator == IntegratorKind::gear5 ? min_steps_per_contact_gear
                                                                                     : min_steps_per_contact_verlet);
     if (omega * c.run.dt > limit) {
         fail("run.dt", fmt::format("{} s is unstable for k_n = {} N/m and a mean pair of mass {} kg "
@@ -480,7 +480,7 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
                                    "use run.dt <= {:.3g} s",
                                    c.run.dt, c.material.kn, m_eff, std::numbers::pi / omega,
                                    std::numbers::pi / (omega * c.run.dt),
-                                   c.run.integrator == Integrator::gear5 ? "gear5" : "verlet",
+                                   c.run.integrator == IntegratorKind::gear5 ? "gear5" : "verlet",
                                    std::numbers::pi / limit, limit / omega));
     }
     if (total_steps(c) == 0) fail("run.strain", "the run has no step: raise run.strain or set run.steps");

@@ -53,9 +53,9 @@ ExperimentConfig non_default() {
     c.run.dt = 0.0025;
     c.run.steps = 12345;
     c.run.strain = 12345 * c.run.dt * c.run.shear_rate;
-    c.run.integrator = Integrator::verlet;
+    c.run.integrator = IntegratorKind::verlet;
     c.run.gear_c0 = GearC0::three_twentieths;
-    c.run.wall_mode = WallMode::bottom_fixed;
+    c.run.wall_mode = WallMotion::bottom_fixed;
     c.output.snapshot_every = 0;
     c.output.vtk_encoding = VtkEncoding::ascii;
     c.events.k0_method = K0Method::affine;
@@ -240,7 +240,7 @@ TEST_CASE("overrides are typed by the schema", "[io][config]") {
     apply_override(c, "sample.orientation=30");
     CHECK(c.sample.orientation == 30.0);
     apply_override(c, "run.integrator=\"verlet\"");
-    CHECK(c.run.integrator == Integrator::verlet);
+    CHECK(c.run.integrator == IntegratorKind::verlet);
     apply_override(c, "run.gear_c0=3/20");
     CHECK(c.run.gear_c0 == GearC0::three_twentieths);
     apply_override(c, "sample.seed=42");

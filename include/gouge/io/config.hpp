@@ -41,12 +41,12 @@ private:
 };
 
 /// Time integrator of the step loop.
-enum class Integrator { gear5, verlet };
+enum class IntegratorKind { gear5, verlet };
 /// Corrector coefficient c0 of the Gear scheme: 3/16 (the usual one) or 3/20 (Gear's advice for
 /// velocity-dependent forces).
 enum class GearC0 { three_sixteenths, three_twentieths };
 /// How the wall layers move: both at ±γ̇h/2, or the bottom fixed and the top at γ̇h.
-enum class WallMode { symmetric, bottom_fixed };
+enum class WallMotion { symmetric, bottom_fixed };
 /// Damping preset: the calibrated ε_n, the paper's literal ε_n, an explicit ε_n, or the rate ν_n
 /// given directly.
 enum class Damping { calibrated, paper_literal, explicit_value, rate };
@@ -92,9 +92,9 @@ struct RunConfig {
     double shear_rate = 1.25e-5;               ///< γ̇ (1/s)
     double strain = 0.06;                      ///< total strain γ to run (ignored when steps > 0)
     std::uint64_t steps = 0;                   ///< total steps; 0 = derived from strain
-    Integrator integrator = Integrator::gear5; ///< time integrator
+    IntegratorKind integrator = IntegratorKind::gear5; ///< time integrator
     GearC0 gear_c0 = GearC0::three_sixteenths; ///< Gear corrector c0
-    WallMode wall_mode = WallMode::symmetric;  ///< wall motion
+    WallMotion wall_mode = WallMotion::symmetric;  ///< wall motion
     double skin = 0.1;                         ///< Verlet-list skin in units of the mean cell size ℓ
 
     /// Field-wise equality.
