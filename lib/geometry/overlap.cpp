@@ -19,9 +19,11 @@ constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::ui
 // to b is a P_out, from b to a a P_in. lo, hi: the bounding box of the vertices.
 constexpr unsigned char owner_b = 0, owner_a = 1, owner_both = 2;
 
+// Room for one clip of a full ring (a clip at most doubles the count); compute() refuses a ring
+// above ring_cap vertices, which only non-convex input can make.
 struct Ring {
-  std::array<double, ring_cap> x, y;
-  std::array<unsigned char, ring_cap> on_a;
+  std::array<double, 2 * ring_cap> x, y;
+  std::array<unsigned char, 2 * ring_cap> on_a;
   int n = 0;
   Vec2 lo, hi;
 
@@ -55,7 +57,7 @@ bool box_inside(const Line& l, const Vec2& lo, const Vec2& hi) noexcept {
 
 // The ring's distances from a line and how many vertices are inside (d > tol) and outside.
 struct Side {
-  std::array<double, ring_cap> d;
+  std::array<double, 2 * ring_cap> d;
   int in, out;
 };
 
@@ -84,41 +86,36 @@ bool mark_shared(Ring& r, const Side& sd, double tol) noexcept {
   return any;
 }
 
-// Clips `in` by b's side of a line, given the vertices' distances, into `out`. Returns false if
-// out would overflow (possible only for non-convex input).
-bool clip(const Ring& in, const Side& sd, double tol, Ring& out, bool& collinear) noexcept {
-  int w = 0;
+// Clips `in` by b's side of a line, given the vertices' distances, into `out` (at most 2·in.n
+// vertices).
+void clip(const Ring& in, const Side& sd, double tol, Ring& out, bool& collinear) noexcept {
+  std::size_t w = 0;
   const auto emit = [&](double x, double y, unsigned char on_a) {
-    if (w == ring_cap) return false;
-    const auto wu = static_cast<std::size_t>(w++);
-    out.x[wu] = x;
-    out.y[wu] = y;
-    out.on_a[wu] = on_a;
-    return true;
+    out.x[w] = x;
+    out.y[w] = y;
+    out.on_a[w++] = on_a;
   };
-  for (int k = 0; k < in.n; ++k) {
-    const auto ku = static_cast<std::size_t>(k), kn = static_cast<std::size_t>(k + 1 == in.n ? 0 : k + 1);
-    const double dc = sd.d[ku], dn = sd.d[kn];
+  const auto n = static_cast<std::size_t>(in.n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t kn = k + 1 == n ? 0 : k + 1;
+    const double dc = sd.d[k], dn = sd.d[kn];
     const bool next_out = dn < -tol;
     const auto crossing = [&](unsigned char on_a) {
       const double t = dc / (dc - dn);
-      return emit(in.x[ku] + t * (in.x[kn] - in.x[ku]), in.y[ku] + t * (in.y[kn] - in.y[ku]), on_a);
+      emit(in.x[k] + t * (in.x[kn] - in.x[k]), in.y[k] + t * (in.y[kn] - in.y[k]), on_a);
     };
     if (dc > tol) {  // inside: keep it; leaving? add the crossing, from which the edge follows b
-      if (!emit(in.x[ku], in.y[ku], in.on_a[ku])) return false;
-      if (next_out && !crossing(owner_b)) return false;
+      emit(in.x[k], in.y[k], in.on_a[k]);
+      if (next_out) crossing(owner_b);
     } else if (dc >= -tol) {  // on the line: keep it; the edge follows b if the next is outside
-      const bool next_on = dn >= -tol && dn <= tol;  // then this edge lies on the line
+      const bool next_on = dn <= tol && !next_out;  // then this edge lies on the line
       collinear = collinear || next_on;
-      const unsigned char owner = next_out ? owner_b : next_on && in.on_a[ku] == owner_a ? owner_both : in.on_a[ku];
-      if (!emit(in.x[ku], in.y[ku], owner)) return false;
+      emit(in.x[k], in.y[k], next_out ? owner_b : next_on && in.on_a[k] == owner_a ? owner_both : in.on_a[k]);
     } else if (dn > tol) {  // outside, next inside: the crossing, continuing along the old edge
-      if (!crossing(in.on_a[ku])) return false;
+      crossing(in.on_a[k]);
     }
   }
-  out.n = w;
-  out.bound();
-  return true;
+  out.n = static_cast<int>(w);
 }
 
 template <bool WithRegion>
@@ -199,10 +196,12 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
       if (mark_shared(*cur, sd, l.tol) || collinear) r.flags |= bit(OverlapFlag::collinear);
       return r;
     }
-    if (!clip(*cur, sd, l.tol, *next, collinear)) {
+    clip(*cur, sd, l.tol, *next, collinear);
+    if (next->n > ring_cap) {  // more than convex input can make
       r.flags = bit(OverlapFlag::bad_input);
       return r;
     }
+    next->bound();
     std::swap(cur, next);
   }
   if (collinear) r.flags |= bit(OverlapFlag::collinear);
