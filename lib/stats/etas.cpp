@@ -163,7 +163,11 @@ EtasFit fit_etas(const EtasData& data, const EtasOptions& options) {
   }
   if (std::isfinite(best.f))
     best = nelder_mead(negprofile, best.x, {.initial_step = 0.05, .f_tolerance = 1e-12, .x_tolerance = 1e-7});
-  if (!std::isfinite(best.f)) throw std::invalid_argument("ETAS fit: the likelihood has no finite maximum");
+  if (!std::isfinite(best.f))
+    throw std::invalid_argument(options.fit_mu ? "ETAS fit: the likelihood has no finite maximum"
+                                               : "ETAS fit: the likelihood has no finite maximum (with mu fixed at 0 "
+                                                 "every event in the window needs an earlier event: start the window "
+                                                 "after the first event)");
 
   EtasFit fit;
   fit.params.c = std::exp(best.x(0));

@@ -169,6 +169,8 @@ TEST_CASE("ETAS MLE recovers the parameters of a simulated branching catalogue")
   CHECK(f.aic == Approx(-2.0 * f.loglikelihood + 10.0));
   const std::vector<double> unsorted{2.0, 1.0, 3.0, 4.0, 5.0, 6.0}, mags(6, 1.0);
   CHECK_THROWS_AS(gs::fit_etas({unsorted, mags, 0.0, 10.0, 1.0}), std::invalid_argument);
+  const std::vector<double> sorted{1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
+  CHECK_THROWS_WITH(gs::fit_etas({sorted, mags, 0.0, 10.0, 1.0}, {.fit_mu = false}), Catch::Contains("earlier event"));
 }
 
 TEST_CASE("mainshock rule of Pena et al., stacking, Bath's law") {
