@@ -7,6 +7,7 @@
 /// - Walking a's boundary counter-clockwise, each chain of a inside b starts at a crossing P_in and
 ///   ends at a crossing P_out. The contact line is S = Σ (P_out − P_in) over the chains, so
 ///   S(a, b) = −S(b, a) without any sign test, and for the usual two crossings S = P_out − P_in.
+///   An edge on both boundaries (a's edge on b's edge line, same side) counts half for each.
 /// - The normal n = (S_y, −S_x)/|S| points from a into b; length = |S|; the deformation length of
 ///   the contact model is δ = area/length (depth d for flat contacts, d/2 for a vertex in an edge).
 /// - Tolerances are relative to the size L of the pair (the larger side of the two bounding
@@ -47,7 +48,8 @@ using OverlapRegion = ConvexPolygon<max_overlap_vertices>;
 enum class OverlapFlag : std::uint32_t {
   none = 0,
   /// The polygons touch (a point or a segment in common) but their overlap area is at most
-  /// overlap_tolerance·L²: area is 0, empty() is true.
+  /// overlap_tolerance·L²: area is 0, empty() is true, centroid is a common point (or the mean
+  /// of the common vertices), normal is zero.
   touching = 1U << 0,
   /// An edge of a lies on the line of an edge of b (within the tolerance), as in the packed
   /// tiling where neighbours share edges.
@@ -76,7 +78,7 @@ enum class OverlapFlag : std::uint32_t {
 /// A crossing point of the two boundaries.
 struct Crossing {
   Vec2 point;  ///< where the boundaries cross (world frame)
-  bool exit;   ///< true for P_out (a's boundary leaves b here), false for P_in
+  bool exit;   ///< true for P_out (a's boundary leaves b here), false for P_in (enters b)
 };
 
 /// The result of overlap(a, b).
@@ -106,8 +108,9 @@ struct Overlap {
 ///
 /// Clips a against the edges of b that cut it (Sutherland-Hodgman on stack buffers, each vertex
 /// tagged with the boundary its outgoing edge lies on), then takes area, centroid and crossing
-/// points from the clipped polygon in one pass. b's edges that leave all of a inside are skipped;
-/// an edge of b with all of a strictly outside ends the call at once (separating axis).
+/// points from the clipped polygon in one pass. b's edges that leave the clipped ring (or its
+/// bounding box) inside are skipped; an edge of b with the ring strictly outside ends the call at
+/// once (separating axis), one with the ring outside or on it returns a touching result.
 [[nodiscard]] Overlap overlap(std::span<const Vec2> a, std::span<const Vec2> b) noexcept;
 
 /// The same, and also stores the overlap polygon in region (empty when there is none; for a
