@@ -88,13 +88,16 @@ SimulationParameters make_parameters(const io::ExperimentConfig& c) {
   p.material.kt_over_kn = c.material.kt_over_kn;
   p.material.friction = c.material.friction;
   p.material.restitution_n = c.material.restitution_n;
+  if (c.material.damping == io::Damping::rate) p.material.damping_n = c.material.damping_n;
   p.material.restitution_t_over_n = c.material.restitution_t_over_n;
   p.density = c.material.density;
   p.dt = c.run.dt;
   p.shear_rate = c.run.shear_rate;
-  p.wall_mode = c.run.wall_mode == io::WallMode::symmetric ? WallMode::symmetric : WallMode::bottom_fixed;
+  using Motion = decltype(io::RunConfig::wall_mode);
+  p.wall_mode = c.run.wall_mode == Motion::symmetric ? WallMode::symmetric : WallMode::bottom_fixed;
   p.integrator.gear_c0 = c.run.gear_c0 == io::GearC0::three_sixteenths ? 3.0 / 16.0 : 3.0 / 20.0;
   p.profile_bins = c.events.profile_bins;
+  p.skin = c.run.skin;
   return p;
 }
 
@@ -187,7 +190,7 @@ class Driver {
         sim_.step();
         const std::uint64_t s = sim_.steps();
         progress.update(s, sim_.strain(), state_.n_events);
-        if (s % out.timeseries_every == 0) sample();
+        if (s % out.timeseries_every == 0) record();
         if (out.snapshot_every > 0 && s % out.snapshot_every == 0) snapshot();
         if (out.checkpoint_every > 0 && s % out.checkpoint_every == 0) checkpoint(seconds(), first, false);
       }
@@ -205,7 +208,7 @@ class Driver {
   }
 
   /// One row of the time series, the K0 transient, and one sample for the detector.
-  void sample() {
+  void record() {
     auto o = sim_.observe();
     const auto& ev = cfg_.events;
     if (!state_.detecting) {
@@ -408,7 +411,8 @@ class Driver {
 
 int run_experiment(const Request& request) {
   const sample::Sample s = make_sample(request.config.sample);
-  if (request.config.run.integrator == io::Integrator::gear5) {
+  using Kind = decltype(io::RunConfig::integrator);
+  if (request.config.run.integrator == Kind::gear5) {
     Driver<Simulation<DefaultLaw, Gear5>> d(request, s);
     return d.run();
   }
