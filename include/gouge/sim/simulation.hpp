@@ -353,8 +353,9 @@ class Simulation {
   /// Adds the time since the last lap to a phase total when timing is on.
   struct PhaseClock {
     using clock = std::chrono::steady_clock;
+    explicit PhaseClock(bool enabled) noexcept : on(enabled), last(enabled ? clock::now() : clock::time_point{}) {}
     bool on;
-    clock::time_point last = on ? clock::now() : clock::time_point{};
+    clock::time_point last;
     void lap(double& total) noexcept {
       if (!on) return;
       const auto now = clock::now();
