@@ -86,7 +86,8 @@ Collision collide(double eps, double dt) {
   Sample s;
   s.width = 40.0;
   s.height = 4.0;
-  s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0)); s.cells.push_back(rectangle(11.2, 2.0, 1.25, 0.8));
+  s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0));
+  s.cells.push_back(rectangle(11.2, 2.0, 1.25, 0.8));
   s.kinds = {Kind::bulk, Kind::bulk};
   gouge::SimulationParameters p;
   p.dt = dt;
@@ -135,7 +136,10 @@ TEST_CASE("delta = depth for a flat contact and depth/2 for a vertex contact", "
     Sample s;
     s.width = 40.0;
     s.height = 4.0;
-    s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0)); s.cells.push_back(rectangle(10.5 + 0.5 * 1.25 - d, 2.0, 1.25, 0.8)); s.cells.push_back(diamond(20.0, 2.0, 1.0)); s.cells.push_back(rectangle(20.0 + 1.0 / std::sqrt(2.0) + 0.5 - d, 2.0, 1.0, 2.0));
+    s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0));
+    s.cells.push_back(rectangle(10.5 + 0.5 * 1.25 - d, 2.0, 1.25, 0.8));
+    s.cells.push_back(diamond(20.0, 2.0, 1.0));
+    s.cells.push_back(rectangle(20.0 + 1.0 / std::sqrt(2.0) + 0.5 - d, 2.0, 1.0, 2.0));
     s.kinds = {Kind::bulk, Kind::bulk, Kind::bulk, Kind::bulk};
     gouge::Simulation<> sim(s, {});
     sim.step();  // at rest: the first force evaluation sees the initial overlaps
@@ -164,7 +168,8 @@ TEST_CASE("block dragged over a fixed layer: tangential force plateaus at mu F_n
     Sample s;
     s.width = 40.0;
     s.height = 3.0;
-    s.cells.push_back(rectangle(10.0, 0.5, 16.0, 1.0)); s.cells.push_back(rectangle(5.0, 1.48, 1.0, 1.0));
+    s.cells.push_back(rectangle(10.0, 0.5, 16.0, 1.0));
+    s.cells.push_back(rectangle(5.0, 1.48, 1.0, 1.0));
     s.kinds = {Kind::bottom_wall, Kind::top_wall};
     gouge::SimulationParameters p;
     p.material.friction = mu;
@@ -242,7 +247,10 @@ TEST_CASE("NaN and containment stop the step with the particle ids", "[sim][guar
   Sample s;
   s.width = 40.0;
   s.height = 4.0;
-  s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0)); s.cells.push_back(rectangle(12.0, 2.0, 1.0, 1.0)); s.cells.push_back(rectangle(20.0, 2.0, 2.0, 2.0)); s.cells.push_back(rectangle(20.0, 2.0, 0.5, 0.5));
+  s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0));
+  s.cells.push_back(rectangle(12.0, 2.0, 1.0, 1.0));
+  s.cells.push_back(rectangle(20.0, 2.0, 2.0, 2.0));
+  s.cells.push_back(rectangle(20.0, 2.0, 0.5, 0.5));
   s.kinds = {Kind::bulk, Kind::bulk, Kind::bulk, Kind::bulk};
   {
     gouge::Simulation<> sim(s, {});
