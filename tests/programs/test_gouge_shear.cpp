@@ -254,6 +254,23 @@ TEST_CASE("gouge-shear: output directory errors") {
   CHECK(nothing.err.find("holds no run") != std::string::npos);
   const Run mixed = run("--resume " + dir.string() + " --set material.friction=0");
   CHECK(mixed.status == 2);
+
+  // a checkpoint that does not belong to config.toml, and a truncated checkpoint, are refused
+  const std::string config = slurp(dir / "config.toml"), checkpoint = slurp(dir / "checkpoint.bin");
+  const std::size_t at = config.find("\nfriction ");
+  REQUIRE(at != std::string::npos);
+  std::string edited = config;
+  edited.replace(at + 1, config.find('\n', at + 1) - at - 1, "friction = 0.25");
+  std::ofstream(dir / "config.toml", std::ios::binary) << edited;
+  const Run other = run("--resume " + dir.string() + " --steps 600");
+  CHECK(other.status == 1);
+  CHECK(other.err.find("another configuration") != std::string::npos);
+  std::ofstream(dir / "config.toml", std::ios::binary) << config;
+  std::ofstream(dir / "checkpoint.bin", std::ios::binary) << checkpoint.substr(0, checkpoint.size() / 2);
+  const Run truncated = run("--resume " + dir.string() + " --steps 600");
+  CHECK(truncated.status == 1);
+  CHECK(truncated.err.find("checkpoint.bin") != std::string::npos);
+  CHECK(read_table(dir / "timeseries.csv").rows.size() == 20);  // nothing appended
 }
 
 TEST_CASE("gouge-shear: a run killed with SIGKILL and resumed equals the uninterrupted run") {
