@@ -366,3 +366,15 @@ TEST_CASE("with_default_simulation picks the integrator named in the parameters"
   }
   CHECK_THROWS_WITH(gouge::integrator_kind_from_string("rk4"), Catch::Contains("run.integrator"));
 }
+
+TEST_CASE("observers are called at the chosen interval", "[sim][api]") {
+  gouge::sample::SampleOptions so;
+  so.nx = 5;
+  so.ny = 5;
+  gouge::Simulation<> sim(gouge::sample::generate(so), {});
+  std::vector<std::uint64_t> seen;
+  sim.run(100, 25, [&](const auto& s) { seen.push_back(s.steps()); });
+  CHECK(seen == std::vector<std::uint64_t>{25, 50, 75, 100});
+  sim.run(10, 0, [&](const auto&) { FAIL("every = 0 never observes"); });
+  CHECK(sim.steps() == 110);
+}
