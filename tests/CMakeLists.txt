@@ -22,3 +22,12 @@ foreach(module IN ITEMS geometry sample contact neighbor integrate boundary sim 
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The example programs run as tests too: each exits non-zero when its own check fails.
+if(TARGET custom_contact_law)
+  add_test(NAME examples:custom_contact_law COMMAND custom_contact_law)
+endif()
+if(TARGET geometry_demo)
+  add_test(NAME examples:geometry_demo
+    COMMAND sh -c "$<TARGET_FILE:geometry_demo> --out '${CMAKE_CURRENT_BINARY_DIR}/geometry_demo' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/examples/geometry_demo/plot.py' '${CMAKE_CURRENT_BINARY_DIR}/geometry_demo/geometry_overlap.json' '${CMAKE_CURRENT_BINARY_DIR}/geometry_demo/geometry_overlap.png' && test -s '${CMAKE_CURRENT_BINARY_DIR}/geometry_demo/geometry_overlap.png'")
+endif()
