@@ -65,11 +65,9 @@ int main(int argc, char** argv) {
 
   shear::Request req;
   try {
-    std::string source;
     if (!resume.empty()) {
       req.dir = resume;
       req.mode = io::ExistingRun::resume;
-      source = (req.dir / "config.toml").string();
       try {
         io::prepare_output_dir(req.dir, req.mode);  // checks only: the directory must hold a run
       } catch (const io::IoError& e) {
@@ -79,21 +77,19 @@ int main(int argc, char** argv) {
     } else {
       req.dir = out;
       req.mode = force ? io::ExistingRun::overwrite : io::ExistingRun::refuse;
-      source = config_path.empty() ? "<embedded default>" : config_path;
-      req.config = config_path.empty() ? io::parse_config(io::default_config_text(), source) : io::load_config(config_path);
-      for (const auto& s : sets) io::apply_override(req.config, s);
+      req.config = config_path.empty() ? io::parse_config(io::default_config_text(), "<embedded default>")
+                                       : io::load_config(config_path);
     }
+    // --steps and --strain are the last overrides: all are applied together, then checked once.
     if (steps) {
       if (*steps == 0) return fail(shear::exit_usage, "--steps: expected a positive number of steps, got 0");
-      req.config.run.steps = *steps;
-      req.config.run.strain = static_cast<double>(*steps) * req.config.run.dt * req.config.run.shear_rate;
+      sets.push_back(fmt::format("run.steps={}", *steps));
     }
     if (strain) {
       if (!(*strain > 0)) return fail(shear::exit_usage, fmt::format("--strain: expected a positive strain, got {}", *strain));
-      req.config.run.strain = *strain;
-      req.config.run.steps = 0;
+      sets.push_back(fmt::format("run.strain={}", *strain));  // shortest exact form: the same double
     }
-    io::validate(req.config, source);
+    io::apply_overrides(req.config, sets);  // checks the whole configuration, even with no override
   } catch (const io::ConfigError& e) {
     return fail(shear::exit_usage, e.what());
   } catch (const std::exception& e) {

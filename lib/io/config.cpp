@@ -15,6 +15,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <variant>
 
@@ -569,6 +570,19 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
     return c;
 }
 
+std::string_view default_config_text() {
+    static const std::string text =
+        "# gouge-shear default experiment: the calibrated Fig. 4 experiment (docs/calibration.md).\n"
+        "# The paper's 16x16 isotropic sample, mu = 0.5, the paper's parameters (Pena, McNamara, Lind &\n"
+        "# Herrmann, section 2) with the calibrated damping eps_n = 0.5, sheared at 10x the paper's rate\n"
+        "# (still quasi-static: shear_rate * contact time ~ 4e-5) to strain 0.3, so that several avalanches\n"
+        "# appear in about a minute; the threshold 2 K0 sits above the baseline of K (1.0-1.5 K0).\n"
+        "# The paper's literal rate: --set run.shear_rate=1.25e-5. Units are SI; in 2D a force is per unit\n"
+        "# thickness. Every key is described in docs/configuration.md.\n" +
+        to_toml(ExperimentConfig{});
+    return text;
+}
+
 ExperimentConfig load_config(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ConfigError(path.string(), "", 0, "cannot open the configuration file for reading");
@@ -578,26 +592,33 @@ ExperimentConfig load_config(const std::filesystem::path& path) {
     return parse_config(text.str(), path.string());
 }
 
-void apply_override(ExperimentConfig& config, std::string_view assignment) {
+void apply_overrides(ExperimentConfig& config, std::span<const std::string> assignments) {
     const std::string source = "--set";
-    const auto eq = assignment.find('=');
-    if (eq == std::string_view::npos) {
-        throw ConfigError(source, std::string(assignment), 0, "expected table.key=value");
-    }
-    std::string name(assignment.substr(0, eq));
-    std::erase_if(name, [](char ch) { return ch == ' ' || ch == '\t'; });
-    const Field* f = find_field(name);
-    if (!f) throw ConfigError(source, name, 0, unknown_key_message(name));
     ExperimentConfig updated = config;
-    try {
-        f->set(updated, parse_value_text(assignment.substr(eq + 1), f->kind));
-    } catch (const FieldError& e) {
-        throw ConfigError(source, name, 0, e.message);
+    for (const std::string_view assignment : assignments) {
+        const auto eq = assignment.find('=');
+        if (eq == std::string_view::npos) {
+            throw ConfigError(source, std::string(assignment), 0, "expected table.key=value");
+        }
+        std::string name(assignment.substr(0, eq));
+        std::erase_if(name, [](char ch) { return ch == ' ' || ch == '\t'; });
+        const Field* f = find_field(name);
+        if (!f) throw ConfigError(source, name, 0, unknown_key_message(name));
+        try {
+            f->set(updated, parse_value_text(assignment.substr(eq + 1), f->kind));
+        } catch (const FieldError& e) {
+            throw ConfigError(source, name, 0, e.message);
+        }
+        if (name == "material.restitution_n" || name == "material.damping_n") mark_damping(updated, name);
+        resolve(updated);
     }
-    if (name == "material.restitution_n" || name == "material.damping_n") mark_damping(updated, name);
-    resolve(updated);
     validate_impl(updated, source, [](std::string_view) { return 0U; });
     config = updated;
+}
+
+void apply_override(ExperimentConfig& config, std::string_view assignment) {
+    const std::string one(assignment);
+    apply_overrides(config, std::span(&one, 1));
 }
 
 std::string to_toml(const ExperimentConfig& config) {

@@ -4,9 +4,12 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace gouge::io;
 using Catch::Matchers::Contains;
@@ -66,9 +69,10 @@ ExperimentConfig non_default() {
 
 }  // namespace
 
-TEST_CASE("the embedded default is the paper's 16x16 isotropic experiment", "[io][config]") {
+TEST_CASE("the embedded default is the calibrated Fig. 4 experiment on the paper's 16x16 sample", "[io][config]") {
     const ExperimentConfig c = parse_config(default_config_text(), "<embedded default>");
-    CHECK(c == ExperimentConfig{});  // the struct defaults and the embedded text agree
+    CHECK(c == ExperimentConfig{});  // the text is written from the struct defaults
+    CHECK_THAT(std::string(default_config_text()), Contains("--set run.shear_rate=1.25e-5"));
     CHECK(c.sample.nx == 16);
     CHECK(c.sample.ny == 16);
     CHECK(c.sample.lambda == 1.0);
@@ -79,9 +83,13 @@ TEST_CASE("the embedded default is the paper's 16x16 isotropic experiment", "[io
     CHECK(!c.material.restitution_t_over_n.has_value());  // nu_t = nu_n k_t/k_n
     CHECK(c.material.restitution_n == calibrated_restitution_n);
     CHECK(c.run.dt == 0.005);
-    CHECK(c.run.shear_rate == 1.25e-5);
-    CHECK(total_steps(c) == 960'000);
-    CHECK(total_steps(c) <= 1'000'000);
+    CHECK(c.run.shear_rate == 10 * 1.25e-5);  // 10x the paper's rate: avalanches within a minute
+    CHECK(c.run.strain == 0.3);
+    CHECK(total_steps(c) == 480'000);
+    CHECK(c.events.threshold_factor == 2.0);
+    // Still quasi-static: shear rate times the contact time of a mean pair well below 1.
+    const double contact_time = std::numbers::pi / std::sqrt(c.material.kn / (0.5 * c.material.density * c.sample.spacing * c.sample.spacing));
+    CHECK(c.run.shear_rate * contact_time < 1e-4);
 }
 
 TEST_CASE("to_toml round-trips exactly and is commented with units", "[io][config]") {
@@ -96,7 +104,7 @@ TEST_CASE("to_toml round-trips exactly and is commented with units", "[io][confi
     CHECK_THAT(text, Contains("= 400.0 "));
     CHECK_THAT(text, Contains("# [N/m] normal stiffness k_n"));
     CHECK_THAT(text, Contains("= \"H\" "));
-    CHECK_THAT(text, Contains("(960000 steps)"));
+    CHECK_THAT(text, Contains("(480000 steps)"));
 }
 
 TEST_CASE("to_json holds every key with its resolved value", "[io][config]") {
@@ -135,7 +143,7 @@ TEST_CASE("keys not given keep their defaults; orientation and presets", "[io][c
     CHECK(parse_config(to_toml(rate), "r.toml") == rate);
     const auto steps = parse_config("[run]\nsteps = 2000\n", "a.toml");
     CHECK(total_steps(steps) == 2000);
-    CHECK(steps.run.strain == 2000 * 0.005 * 1.25e-5);
+    CHECK(steps.run.strain == 2000 * 0.005 * 1.25e-4);
 }
 
 TEST_CASE("configuration errors name the source, line, key and what was expected", "[io][config]") {
@@ -250,7 +258,7 @@ TEST_CASE("overrides are typed by the schema", "[io][config]") {
     CHECK(c.run.strain == 1000 * c.run.dt * c.run.shear_rate);
     apply_override(c, "run.strain=0.001");
     CHECK(c.run.steps == 0);
-    CHECK(total_steps(c) == 16000);
+    CHECK(total_steps(c) == 1600);
     apply_override(c, "material.damping=paper-literal");
     CHECK(c.material.restitution_n == paper_restitution_n);
     apply_override(c, "material.restitution_n=0.7");
@@ -266,6 +274,26 @@ TEST_CASE("overrides are typed by the schema", "[io][config]") {
     CHECK(c.material.restitution_n == calibrated_restitution_n);
     CHECK(c.material.damping_n == 0.0);
     CHECK(parse_config(to_toml(c), "x") == c);
+}
+
+TEST_CASE("overrides are applied together and checked once", "[io][config]") {
+    // Alone, this rate leaves the default strain no step; with the steps that follow it is valid.
+    CHECK_THAT(override_error("run.shear_rate=1000"), Contains("--set: run.strain: the run has no step"));
+    ExperimentConfig c;
+    const std::vector<std::string> sets{"run.shear_rate=1000", "run.steps=100"};
+    apply_overrides(c, sets);
+    CHECK(c.run.shear_rate == 1000.0);
+    CHECK(total_steps(c) == 100);
+    CHECK(c.run.strain == 100 * c.run.dt * 1000.0);
+    // A later error leaves the configuration as it was, earlier overrides included.
+    const ExperimentConfig before = c;
+    const std::vector<std::string> bad{"material.friction=0", "sample.nx=abc"};
+    CHECK_THROWS_WITH(apply_overrides(c, bad), Contains("--set: sample.nx: expected an integer"));
+    CHECK(c == before);
+    // A cross-key rule is still checked on the result.
+    const std::vector<std::string> unstable{"run.steps=100", "sample.spacing=0.01"};
+    CHECK_THROWS_WITH(apply_overrides(c, unstable), Contains("--set: run.dt:"));
+    CHECK(c == before);
 }
 
 TEST_CASE("override errors name --set and the key", "[io][config]") {

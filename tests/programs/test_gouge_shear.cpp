@@ -228,6 +228,22 @@ TEST_CASE("gouge-shear: configuration errors name the key, exit non-zero and wri
   CHECK(no_out.err.find("--out") != std::string::npos);
 }
 
+TEST_CASE("gouge-shear: --set and --steps are checked together") {
+  // run.strain = 1e-9 alone gives no step at this rate; --steps 100 after it makes a valid run.
+  const fs::path dir = work / "set_then_steps";
+  fs::remove_all(dir);
+  const Run alone = run(small + " --set run.strain=1e-9 --out " + dir.string());
+  CHECK(alone.status == 2);
+  CHECK(alone.err.find("run.strain: the run has no step") != std::string::npos);
+  const Run r = run(small + " --set run.strain=1e-9 --steps 100 --out " + dir.string());
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const auto cfg = gouge::io::load_config(dir / "config.toml");
+  CHECK(cfg.run.steps == 100);
+  CHECK(cfg.run.shear_rate == 1.25e-3);
+  CHECK(read_table(dir / "timeseries.csv").rows.size() == 5);
+}
+
 TEST_CASE("gouge-shear: output directory errors") {
   const Run unwritable = run(small + " --steps 100 --out /proc/gouge-shear-test");
   CHECK(unwritable.status == 1);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -89,8 +90,10 @@ struct MaterialConfig {
 /// [run]: time stepping and driving.
 struct RunConfig {
     double dt = 0.005;                         ///< time step Δt (s)
-    double shear_rate = 1.25e-5;               ///< γ̇ (1/s)
-    double strain = 0.06;                      ///< total strain γ to run (ignored when steps > 0)
+    /// γ̇ (1/s): 10× the paper's 1.25e-5, still quasi-static (γ̇ · contact time ≈ 4e-5), so that
+    /// the default run shows several avalanches in about a minute (docs/calibration.md).
+    double shear_rate = 1.25e-4;
+    double strain = 0.3;                       ///< total strain γ to run (ignored when steps > 0)
     std::uint64_t steps = 0;                   ///< total steps; 0 = derived from strain
     IntegratorKind integrator = IntegratorKind::gear5; ///< time integrator
     GearC0 gear_c0 = GearC0::three_sixteenths; ///< Gear corrector c0
@@ -116,7 +119,9 @@ struct OutputConfig {
 /// [events]: avalanche detection on the K stream.
 struct EventsConfig {
     K0Method k0_method = K0Method::profile; ///< how K0 is obtained
-    double threshold_factor = 1.0;          ///< an avalanche is K > threshold_factor·K0
+    /// An avalanche is K > threshold_factor·K0; 2 sits above the baseline of K of the soft
+    /// particles (1.0-1.5 K0, docs/calibration.md).
+    double threshold_factor = 2.0;
     double min_quiet_gap = 5.0;             ///< runs above threshold closer than this merge (s)
     double k0_window = 0.005;               ///< strain over which the velocity profile is averaged
     int profile_bins = 0;                   ///< y bins of the profile; 0 = one per lattice row
@@ -137,10 +142,12 @@ struct ExperimentConfig {
     friend bool operator==(const ExperimentConfig&, const ExperimentConfig&) = default;
 };
 
-/// The embedded default configuration (a commented TOML text compiled into the library): the
-/// paper's 16×16 isotropic sample, μ = 0.5, the paper's parameters with the calibrated damping,
-/// and a strain of about 10⁶ steps.
-[[nodiscard]] std::string_view default_config_text() noexcept;
+/// The embedded default experiment as commented TOML: `to_toml(ExperimentConfig{})` under a
+/// header, so the member initializers above are its one source of truth. It is the calibrated
+/// Fig. 4 experiment: the paper's 16×16 isotropic sample, μ = 0.5, the paper's parameters with
+/// the calibrated damping, at 10× the paper's shear rate to strain 0.3 (480,000 steps, about a
+/// minute) with the threshold at 2 K0.
+[[nodiscard]] std::string_view default_config_text();
 
 /// Parses a TOML text; keys not given keep the defaults of ExperimentConfig. `source_name`
 /// names the text in error messages. Throws ConfigError.
@@ -149,9 +156,14 @@ struct ExperimentConfig {
 /// Reads and parses a TOML file. Throws ConfigError (also when the file cannot be read).
 [[nodiscard]] ExperimentConfig load_config(const std::filesystem::path& path);
 
-/// Applies one override "table.key=value" (the value typed by the schema: integers, numbers,
-/// names; quotes around strings are optional), then checks the whole configuration.
-/// Throws ConfigError with source "--set".
+/// Applies overrides "table.key=value" in order (each value typed and range-checked by the
+/// schema: integers, numbers, names; quotes around strings are optional), then checks the whole
+/// configuration once, so that a cross-key rule sees all of them together (e.g. a high
+/// run.shear_rate with the run.steps that follows it). Throws ConfigError with source "--set";
+/// `config` is then unchanged.
+void apply_overrides(ExperimentConfig& config, std::span<const std::string> assignments);
+
+/// `apply_overrides` with one assignment.
 void apply_override(ExperimentConfig& config, std::string_view assignment);
 
 /// Checks every range rule and cross-key rule (ε_t ≤ 1, Δt against the contact time of a
