@@ -19,11 +19,13 @@ constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::ui
 // to b is a P_out, from b to a a P_in. lo, hi: the bounding box of the vertices.
 constexpr unsigned char owner_b = 0, owner_a = 1, owner_both = 2;
 
-// Room for one clip of a full ring (a clip at most doubles the count); compute() refuses a ring
-// above ring_cap vertices, which only non-convex input can make.
+// Room for one clip of a full ring (a clip at most doubles the count) and a copy of vertex 0 after
+// the last one (x[n] = x[0], y[n] = y[0]; on_a[n] is read but never used), so that the loops over
+// the edges need no wrap-around; compute() refuses a ring above ring_cap vertices, which only
+// non-convex input can make.
 struct Ring {
-  std::array<double, 2 * ring_cap> x, y;
-  std::array<unsigned char, 2 * ring_cap> on_a;
+  std::array<double, 2 * ring_cap + 1> x, y;
+  std::array<unsigned char, 2 * ring_cap + 1> on_a;
   int n = 0;
   Vec2 lo, hi;
 
@@ -44,9 +46,18 @@ struct Line {
   double tol;
 };
 
-Line edge_line(const std::array<Vec2, cap>& pb, std::size_t m, std::size_t j, double tol) noexcept {
-  const Vec2 e = pb[j + 1 == m ? 0 : j + 1] - pb[j];
-  return {pb[j], e, tol * (std::abs(e.x()) + std::abs(e.y()))};
+// Bounding box of a vertex list (at least one vertex) and the sum of its coordinates, in one pass:
+// the sum is non-finite if any coordinate is (or the coordinates are absurdly large).
+inline double box_and_sum(std::span<const Vec2> p, Box& box) noexcept {
+  Vec2 lo = p[0], hi = p[0], sum = p[0];
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    sum += p[k];
+    lo = lo.cwiseMin(p[k]);
+    hi = hi.cwiseMax(p[k]);
+  }
+  box.lo = lo;
+  box.hi = hi;
+  return sum.x() + sum.y();
 }
 
 // True when the box [lo, hi] lies strictly on b's side of the line: then so does the ring.
@@ -55,9 +66,10 @@ bool box_inside(const Line& l, const Vec2& lo, const Vec2& hi) noexcept {
   return l.e.x() * (y - l.s.y()) - l.e.y() * (x - l.s.x()) > l.tol;
 }
 
-// The ring's distances from a line and how many vertices are inside (d > tol) and outside.
+// The ring's distances from a line (with d[n] = d[0]) and how many vertices are inside (d > tol)
+// and outside.
 struct Side {
-  std::array<double, 2 * ring_cap> d;
+  std::array<double, 2 * ring_cap + 1> d;
   int in, out;
 };
 
@@ -69,6 +81,7 @@ void side(const Ring& r, const Line& l, Side& sd) noexcept {
     in += d > l.tol ? 1 : 0;
     out += d < -l.tol ? 1 : 0;
   }
+  sd.d[static_cast<std::size_t>(r.n)] = sd.d[0];
   sd.in = in;
   sd.out = out;
 }
@@ -96,26 +109,38 @@ void clip(const Ring& in, const Side& sd, double tol, Ring& out, bool& collinear
     out.on_a[w++] = on_a;
   };
   const auto n = static_cast<std::size_t>(in.n);
+  // The current vertex k (xc, yc, its distance dc and owner oc) is carried over from the previous
+  // step's next vertex.
+  double xc = in.x[0], yc = in.y[0], dc = sd.d[0];
+  unsigned char oc = in.on_a[0];
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t kn = k + 1 == n ? 0 : k + 1;
-    const double dc = sd.d[k], dn = sd.d[kn];
+    const std::size_t kn = k + 1;
+    const double xn = in.x[kn], yn = in.y[kn], dn = sd.d[kn];
+    const unsigned char on = in.on_a[kn];  // unused after the last step
     const bool next_out = dn < -tol;
     const auto crossing = [&](unsigned char on_a) {
       const double t = dc / (dc - dn);
-      emit(in.x[k] + t * (in.x[kn] - in.x[k]), in.y[k] + t * (in.y[kn] - in.y[k]), on_a);
+      emit(xc + t * (xn - xc), yc + t * (yn - yc), on_a);
     };
     if (dc > tol) {  // inside: keep it; leaving? add the crossing, from which the edge follows b
-      emit(in.x[k], in.y[k], in.on_a[k]);
+      emit(xc, yc, oc);
       if (next_out) crossing(owner_b);
     } else if (dc >= -tol) {  // on the line: keep it; the edge follows b if the next is outside
       const bool next_on = dn <= tol && !next_out;  // then this edge lies on the line
       collinear = collinear || next_on;
-      emit(in.x[k], in.y[k], next_out ? owner_b : next_on && in.on_a[k] == owner_a ? owner_both : in.on_a[k]);
+      emit(xc, yc, next_out ? owner_b : next_on && oc == owner_a ? owner_both : oc);
     } else if (dn > tol) {  // outside, next inside: the crossing, continuing along the old edge
-      crossing(in.on_a[k]);
+      crossing(oc);
     }
+    xc = xn;
+    yc = yn;
+    dc = dn;
+    oc = on;
   }
   out.n = static_cast<int>(w);
+  out.x[w] = out.x[0];
+  out.y[w] = out.y[0];
+  out.on_a[w] = out.on_a[0];
 }
 
 template <bool WithRegion>
@@ -127,10 +152,8 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
     r.flags = bit(OverlapFlag::bad_input);
     return r;
   }
-  double sum = 0;  // non-finite if any coordinate is (or the coordinates are absurdly large)
-  for (const Vec2& v : a) sum += v.x() + v.y();
-  for (const Vec2& v : b) sum += v.x() + v.y();
-  const Box ba = bounding_box(a), bb = bounding_box(b);
+  Box ba, bb;
+  const double sum = box_and_sum(a, ba) + box_and_sum(b, bb);
   const double size = std::max(ba.extent(), bb.extent());
   if (!std::isfinite(sum) || !(size >= 1e-150 && size <= 1e150)) {
     r.flags = bit(OverlapFlag::bad_input);
@@ -142,14 +165,35 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
   // Work relative to the centre of the boxes' intersection, so that round-off scales with the
   // overlap, not with the distance from the world origin.
   const Vec2 o = 0.5 * (ba.lo.cwiseMax(bb.lo) + ba.hi.cwiseMin(bb.hi));
-  std::array<Vec2, cap> pb;
-  for (std::size_t j = 0; j < m; ++j) pb[j] = b[j] - o;
+  // b's edge lines, once: vertex, edge vector and on-the-line tolerance of each edge. In the same
+  // pass, find the edge of b that faces a most directly (largest cosine between its outward normal
+  // and the direction u from b's box centre to a's): in a face contact that is the face, and
+  // clipping by it first leaves a small ring for the other edges.
+  const Vec2 u = 0.5 * (ba.lo + ba.hi - bb.lo - bb.hi);
+  std::size_t first = 0;
+  double best_s = -1, best_q = 1;  // the best cosine² is best_s² / best_q, for best_s > 0
+  std::array<Line, cap> lines;
+  for (std::size_t j = 0; j < m; ++j) lines[j].s = b[j] - o;
+  for (std::size_t j = 0; j < m; ++j) {
+    const Vec2 e = lines[j + 1 == m ? 0 : j + 1].s - lines[j].s;
+    lines[j].e = e;
+    lines[j].tol = tol * (std::abs(e.x()) + std::abs(e.y()));
+    const double s = e.y() * u.x() - e.x() * u.y(), q = e.squaredNorm();
+    if (s > 0 && (best_s < 0 || s * s * best_q > best_s * best_s * q)) {
+      first = j;
+      best_s = s;
+      best_q = q;
+    }
+  }
   Ring r0, r1;
   for (std::size_t i = 0; i < n; ++i) {
     r0.x[i] = a[i].x() - o.x();
     r0.y[i] = a[i].y() - o.y();
     r0.on_a[i] = owner_a;
   }
+  r0.x[n] = r0.x[0];
+  r0.y[n] = r0.y[0];
+  r0.on_a[n] = owner_a;
   r0.n = static_cast<int>(n);
   r0.lo = ba.lo - o;
   r0.hi = ba.hi - o;
@@ -161,24 +205,9 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
   Ring* next = &r1;
   Side sd;
   bool collinear = false;
-  // Start with the edge of b that faces a most directly (largest cosine between its outward
-  // normal and the direction from b's box centre to a's): in a face contact that is the face, and
-  // clipping by it first leaves a small ring for the other edges.
-  const Vec2 u = 0.5 * (ba.lo + ba.hi - bb.lo - bb.hi);
-  std::size_t first = 0;
-  double best_s = -1, best_q = 1;  // the best cosine² is best_s² / best_q, for best_s > 0
-  for (std::size_t j = 0; j < m; ++j) {
-    const Vec2 e = pb[j + 1 == m ? 0 : j + 1] - pb[j];
-    const double s = e.y() * u.x() - e.x() * u.y(), q = e.squaredNorm();
-    if (s > 0 && (best_s < 0 || s * s * best_q > best_s * best_s * q)) {
-      first = j;
-      best_s = s;
-      best_q = q;
-    }
-  }
   for (std::size_t jj = 0; jj < m; ++jj) {
     const std::size_t j = first + jj < m ? first + jj : first + jj - m;
-    const Line l = edge_line(pb, m, j, tol);
+    const Line& l = lines[j];
     if (box_inside(l, cur->lo, cur->hi)) continue;
     side(*cur, l, sd);
     if (sd.out == 0) {  // nothing to cut; on the line?
@@ -201,7 +230,7 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
       r.flags = bit(OverlapFlag::bad_input);
       return r;
     }
-    next->bound();
+    if (jj + 1 < m) next->bound();  // the box is only needed for the next edge
     std::swap(cur, next);
   }
   if (collinear) r.flags |= bit(OverlapFlag::collinear);
@@ -214,9 +243,12 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
   double a2 = 0;
   Vec2 mom = Vec2::Zero(), mean = Vec2::Zero(), s = Vec2::Zero();
   bool any_a = false, any_b = false;
+  // p (vertex k) and before (the owner of the edge ending at it) are carried over from step k − 1.
+  Vec2 p = Vec2::Zero();
+  unsigned char before = cur->on_a[static_cast<std::size_t>(k_n - 1)];
   for (int k = 0; k < k_n; ++k) {
-    const auto ku = static_cast<std::size_t>(k), kn = static_cast<std::size_t>(k + 1 == k_n ? 0 : k + 1);
-    const Vec2 p = Vec2(cur->x[ku], cur->y[ku]) - p0, q = Vec2(cur->x[kn], cur->y[kn]) - p0;
+    const auto ku = static_cast<std::size_t>(k), kn = ku + 1;
+    const Vec2 q = Vec2(cur->x[kn], cur->y[kn]) - p0;
     const double c = cross(p, q);
     a2 += c;
     mom += c * (p + q);
@@ -224,7 +256,7 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
     // S = Σ over a's edges of the edge vector (+ half of each shared edge) = Σ_k (w_{k−1} − w_k) p_k
     // with weights w = 0, 1, ½ for b, a, shared: the chains' Σ (P_out − P_in), antisymmetric even
     // when edges are shared (shared edges are half a's and half b's from either side).
-    const unsigned char now = cur->on_a[ku], before = cur->on_a[k == 0 ? static_cast<std::size_t>(k_n - 1) : ku - 1];
+    const unsigned char now = cur->on_a[ku];
     any_a = any_a || now == owner_a;
     any_b = any_b || now == owner_b;
     if (now != before) {
@@ -233,6 +265,8 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
       if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, dw > 0};
     }
     if constexpr (WithRegion) region->push_back(p + p0 + o);
+    p = q;
+    before = now;
   }
   if (r.n_crossings > 2) r.flags |= bit(OverlapFlag::multiple_crossings);
   r.line = s;
