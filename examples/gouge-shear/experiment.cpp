@@ -93,8 +93,8 @@ SimulationParameters make_parameters(const io::ExperimentConfig& c) {
   p.density = c.material.density;
   p.dt = c.run.dt;
   p.shear_rate = c.run.shear_rate;
-  using Motion = decltype(io::RunConfig::wall_mode);
-  p.wall_mode = c.run.wall_mode == Motion::symmetric ? WallMode::symmetric : WallMode::bottom_fixed;
+  p.wall_mode = c.run.wall_mode;
+  p.integrator_kind = c.run.integrator;
   p.integrator.gear_c0 = c.run.gear_c0 == io::GearC0::three_sixteenths ? 3.0 / 16.0 : 3.0 / 20.0;
   p.profile_bins = c.events.profile_bins;
   p.skin = c.run.skin;
@@ -411,8 +411,7 @@ class Driver {
 
 int run_experiment(const Request& request) {
   const sample::Sample s = make_sample(request.config.sample);
-  using Kind = decltype(io::RunConfig::integrator);
-  if (request.config.run.integrator == Kind::gear5) {
+  if (request.config.run.integrator == IntegratorKind::gear5) {
     Driver<Simulation<DefaultLaw, Gear5>> d(request, s);
     return d.run();
   }

@@ -296,7 +296,7 @@ const std::vector<Field>& schema() {
                Names<GearC0, 2>{{{"3/16", GearC0::three_sixteenths}, {"3/20", GearC0::three_twentieths}}},
                [](auto& c) -> auto& { return c.run.gear_c0; }),
         choice("run.wall_mode", "\"symmetric\" (walls at +-v/2) or \"bottom-fixed\" (top at v)",
-               Names<WallMotion, 2>{{{"symmetric", WallMotion::symmetric}, {"bottom-fixed", WallMotion::bottom_fixed}}},
+               Names<WallMode, 2>{{{"symmetric", WallMode::symmetric}, {"bottom-fixed", WallMode::bottom_fixed}}},
                [](auto& c) -> auto& { return c.run.wall_mode; }),
         number("run.skin", "-", "Verlet-list skin in units of the mean cell size l (speed only)", positive,
                [](auto& c) -> auto& { return c.run.skin; }),

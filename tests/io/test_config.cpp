@@ -12,6 +12,8 @@
 #include <vector>
 
 using namespace gouge::io;
+using gouge::IntegratorKind;
+using gouge::WallMode;
 using Catch::Matchers::Contains;
 
 namespace {
@@ -58,7 +60,7 @@ ExperimentConfig non_default() {
     c.run.strain = 12345 * c.run.dt * c.run.shear_rate;
     c.run.integrator = IntegratorKind::verlet;
     c.run.gear_c0 = GearC0::three_twentieths;
-    c.run.wall_mode = WallMotion::bottom_fixed;
+    c.run.wall_mode = WallMode::bottom_fixed;
     c.output.snapshot_every = 0;
     c.output.vtk_encoding = VtkEncoding::ascii;
     c.events.k0_method = K0Method::affine;

@@ -4,6 +4,8 @@
 /// (every key typed, documented and checked), `--set table.key=value` overrides and a fully
 /// resolved TOML writer that round-trips. TOML++ stays inside lib/io.
 
+#include <gouge/sim/parameters.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -41,13 +43,11 @@ private:
     std::uint32_t line_;
 };
 
-/// Time integrator of the step loop.
-enum class IntegratorKind { gear5, verlet };
+// The time integrator and the wall motion are the simulation's own enums, gouge::IntegratorKind
+// (sim/parameters.hpp) and gouge::WallMode (boundary/shear_cell.hpp).
 /// Corrector coefficient c0 of the Gear scheme: 3/16 (the usual one) or 3/20 (Gear's advice for
 /// velocity-dependent forces).
 enum class GearC0 { three_sixteenths, three_twentieths };
-/// How the wall layers move: both at ±γ̇h/2, or the bottom fixed and the top at γ̇h.
-enum class WallMotion { symmetric, bottom_fixed };
 /// Damping preset: the calibrated ε_n, the paper's literal ε_n, an explicit ε_n, or the rate ν_n
 /// given directly.
 enum class Damping { calibrated, paper_literal, explicit_value, rate };
@@ -97,7 +97,7 @@ struct RunConfig {
     std::uint64_t steps = 0;                   ///< total steps; 0 = derived from strain
     IntegratorKind integrator = IntegratorKind::gear5; ///< time integrator
     GearC0 gear_c0 = GearC0::three_sixteenths; ///< Gear corrector c0
-    WallMotion wall_mode = WallMotion::symmetric;  ///< wall motion
+    WallMode wall_mode = WallMode::symmetric;  ///< wall motion
     double skin = 0.1;                         ///< Verlet-list skin in units of the mean cell size ℓ
 
     /// Field-wise equality.
