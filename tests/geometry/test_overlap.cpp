@@ -389,3 +389,30 @@ TEST_CASE("bad input: flagged, empty, never NaN", "[geometry][overlap][degenerat
     REQUIRE(finite(geo::overlap(p, q)));
   }
 }
+
+// Known open bug, found by the fuzzer (CI run of 2026-12-12): a's edge (0, 0)–(9.5e-10, 0), about
+// 6e-8 of the pair's size, lies within the on-the-line tolerance of b's first edge. overlap(a, b)
+// sees it as collinear and reports three crossings; overlap(b, a) reports two; S(a, b) + S(b, a)
+// is 4.8e-10 (the length of that edge), where antisymmetry wants 0. Areas agree to 1e-17.
+// [!shouldfail]: this case passes when the check fails; once the kernel is fixed it will report
+// a failure, and the tag must go.
+TEST_CASE("antisymmetry of S with a sub-tolerance collinear micro-edge (known bug)", "[overlap][!shouldfail]") {
+  const std::vector<gouge::Vec2> a{{0, 0}, {9.5367431640625002e-10, 0}, {4.8095703125000002e-05, 1.4215469360351563e-05},
+                                   {0.0039529409408569334, 0.0039529409408569334}, {0.0039529409408569334, 0.015999815940856935}};
+  const std::vector<gouge::Vec2> b{{0, 0}, {0.0074999999999999997, 1.2397766113281251e-08},
+                                   {0.015313097953796387, 0.007529296875}, {0.0039375123977661132, 0.015313342094421386}};
+  const auto ab = gouge::geometry::overlap(a, b), ba = gouge::geometry::overlap(b, a);
+  REQUIRE(ab.area == Approx(ba.area).epsilon(1e-12));
+  CHECK((ab.line + ba.line).norm() <= 1e-12 * 0.016);
+}
+
+// Known open bug, found by the fuzzer: two thin triangles crossing at a grazing angle. overlap(a, b)
+// finds 4 crossings, overlap(b, a) 6 (spurious pairs within the tolerance), and |S(a, b) + S(b, a)|
+// is 5.4e-11 = 3.4e-9 of the pair's size (|S| is 1.9e-5). Areas agree to 1e-14.
+TEST_CASE("antisymmetry of S for grazing thin triangles (known bug)", "[overlap][!shouldfail]") {
+  const std::vector<gouge::Vec2> a{{0, 2.8610229492187501e-09}, {1.318359375e-05, 0}, {2.5558471679687502e-07, 0.015999998092651367}};
+  const std::vector<gouge::Vec2> b{{0, 0}, {0.015947997093200685, 0.015993951797485351}, {4.7683715820312501e-09, 0.015999996185302734}};
+  const auto ab = gouge::geometry::overlap(a, b), ba = gouge::geometry::overlap(b, a);
+  REQUIRE(ab.area == Approx(ba.area).epsilon(1e-12));
+  CHECK((ab.line + ba.line).norm() <= 1e-9 * 0.016);
+}
