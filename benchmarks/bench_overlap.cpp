@@ -10,6 +10,8 @@
 #include <benchmark/benchmark.h>
 #include <boost/geometry.hpp>
 
+#include <algorithm>
+#include <array>
 #include <vector>
 
 namespace {
@@ -48,6 +50,51 @@ void bm_overlap(benchmark::State& state, bool face) {
   for (auto _ : state) {
     const Pair& p = pairs[k++ & 1023U];
     benchmark::DoNotOptimize(gouge::geometry::overlap(p.a, p.b));
+  }
+}
+
+// For scale, the reference the issue quotes: a plain Sutherland-Hodgman clip of a by every edge of b
+// on stack buffers, area and centroid only (no tolerances, crossings, contact line or flags), kept
+// out of line like overlap().
+[[gnu::noinline]] gouge::geometry::Overlap plain_sutherland_hodgman(const Polygon& a, const Polygon& b) {
+  std::array<Vec2, 2 * gouge::geometry::max_overlap_vertices> r0, r1;
+  std::size_t n = static_cast<std::size_t>(a.size());
+  std::copy(a.begin(), a.end(), r0.begin());
+  Vec2* cur = r0.data();
+  Vec2* next = r1.data();
+  gouge::geometry::Overlap r;
+  for (std::size_t j = 0, m = static_cast<std::size_t>(b.size()); j < m; ++j) {
+    const Vec2 s = b[static_cast<int>(j)], e = b[static_cast<int>(j + 1 == m ? 0 : j + 1)] - s;
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 p = cur[k], q = cur[k + 1 == n ? 0 : k + 1];
+      const double dp = gouge::cross(e, p - s), dq = gouge::cross(e, q - s);
+      if (dp >= 0) next[w++] = p;
+      if ((dp >= 0) != (dq >= 0)) next[w++] = p + dp / (dp - dq) * (q - p);
+    }
+    n = w;
+    std::swap(cur, next);
+    if (n == 0) return r;
+  }
+  double a2 = 0;
+  Vec2 moment = Vec2::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 p = cur[k], q = cur[k + 1 == n ? 0 : k + 1];
+    const double c = gouge::cross(p, q);
+    a2 += c;
+    moment += c * (p + q);
+  }
+  r.area = 0.5 * a2;
+  r.centroid = moment / (3 * a2);
+  return r;
+}
+
+void bm_plain_clip(benchmark::State& state, bool face) {
+  const auto pairs = make_pairs(static_cast<int>(state.range(0)), face);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Pair& p = pairs[k++ & 1023U];
+    benchmark::DoNotOptimize(plain_sutherland_hodgman(p.a, p.b));
   }
 }
 
@@ -98,6 +145,8 @@ void bm_boost_crossings(benchmark::State& state, bool face) {
 
 BENCHMARK_CAPTURE(bm_overlap, face, true)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_overlap, random, false)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_plain_clip, face, true)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_plain_clip, random, false)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_boost_area, face, true)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_boost_area, random, false)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_boost_crossings, face, true)->Arg(4)->Arg(6)->Arg(8);

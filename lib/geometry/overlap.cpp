@@ -143,9 +143,25 @@ void clip(const Ring& in, const Side& sd, double tol, Ring& out, bool& collinear
   out.on_a[w] = out.on_a[0];
 }
 
+// True when p comes before q in the lexicographic order of their coordinates: the canonical order
+// in which a pair is computed, so that swapping the arguments gives the same overlap seen from the
+// other side (S exactly negated).
+bool precedes(std::span<const Vec2> p, std::span<const Vec2> q) noexcept {
+  const std::size_t k = std::min(p.size(), q.size());
+  for (std::size_t i = 0; i < k; ++i) {
+    if (p[i].x() != q[i].x()) return p[i].x() < q[i].x();
+    if (p[i].y() != q[i].y()) return p[i].y() < q[i].y();
+  }
+  return p.size() < q.size();
+}
+
 template <bool WithRegion>
-Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion* region) noexcept {
+Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapRegion* region) noexcept {
   Overlap r;
+  // a is clipped by b, in the pair's canonical order; when the arguments came the other way round
+  // (swapped), the result is turned to the caller's a and b at the end
+  const bool swapped = precedes(b_in, a_in);
+  const std::span<const Vec2> a = swapped ? b_in : a_in, b = swapped ? a_in : b_in;
   if constexpr (WithRegion) region->clear();
   const std::size_t n = a.size(), m = b.size();
   if (n < 3 || m < 3 || n > cap || m > cap) {
@@ -262,14 +278,14 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
     if (now != before) {
       const double dw = weight[before] - weight[now];
       s += dw * p;
-      if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, dw > 0};
+      if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, (dw > 0) != swapped};
     }
     if constexpr (WithRegion) region->push_back(p + p0 + o);
     p = q;
     before = now;
   }
   if (r.n_crossings > 2) r.flags |= bit(OverlapFlag::multiple_crossings);
-  r.line = s;
+  r.line = swapped ? Vec2(-s) : s;
   r.length = s.norm();
   if (!(0.5 * a2 > tol * size)) {
     r.centroid = mean / static_cast<double>(k_n) + p0 + o;
@@ -279,10 +295,10 @@ Overlap compute(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion*
   r.area = 0.5 * a2;
   r.centroid = mom / (3 * a2) + p0 + o;
   if (r.area <= sliver_area * size * size) r.flags |= bit(OverlapFlag::sliver);
-  if (!any_b) r.flags |= bit(OverlapFlag::a_in_b);
-  if (!any_a) r.flags |= bit(OverlapFlag::b_in_a);
+  if (!any_b) r.flags |= bit(swapped ? OverlapFlag::b_in_a : OverlapFlag::a_in_b);
+  if (!any_a) r.flags |= bit(swapped ? OverlapFlag::a_in_b : OverlapFlag::b_in_a);
   if (r.length > vanishing_line_length * size) {
-    r.normal = Vec2(s.y(), -s.x()) / r.length;
+    r.normal = Vec2(r.line.y(), -r.line.x()) / r.length;
   } else {
     r.flags |= bit(OverlapFlag::vanishing_line);
   }

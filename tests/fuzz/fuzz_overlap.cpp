@@ -109,6 +109,12 @@ double exact_overlap_area(const Polygon& a, const Polygon& b) {
   std::abort();
 }
 
+// Flags of overlap(b, a) as overlap(a, b) reports them: a_in_b and b_in_a trade places.
+std::uint32_t swap_ab(std::uint32_t f) {
+  const auto a_in_b = static_cast<std::uint32_t>(OverlapFlag::a_in_b), b_in_a = static_cast<std::uint32_t>(OverlapFlag::b_in_a);
+  return (f & ~(a_in_b | b_in_a)) | ((f & a_in_b) != 0 ? b_in_a : 0U) | ((f & b_in_a) != 0 ? a_in_b : 0U);
+}
+
 bool finite(const Overlap& o) {
   bool ok = std::isfinite(o.area) && o.centroid.allFinite() && o.line.allFinite() && o.normal.allFinite() &&
             std::isfinite(o.length) && o.n_crossings >= 0 && o.n_crossings <= geo::max_crossings;
@@ -148,21 +154,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n_by
   if (o.area < 0 || o.area > std::min(area_a, area_b) * (1 + 1e-12) + 1e-12 * size * size) fail("area above the smaller polygon", a, b, o);
   if (!o.empty() && std::abs(geo::area(region) - o.area) > 1e-12 * size * size) fail("region area differs", a, b, o);
   if (!o.empty() && (o.length > 0) != (o.normal.norm() > 0.5) && !o.has(OverlapFlag::vanishing_line)) fail("normal not unit", a, b, o);
-  // Antisymmetry, up to what the on-the-line tolerance can move (touching vs sliver).
+  // What the on-the-line tolerance can move in an area (touching vs sliver).
   const double area_tol = 1e-10 * size * size;
-  if (std::abs(o.area - r.area) > area_tol) fail("area(a, b) != area(b, a)", a, b, o);
-  // Known open case (tests/geometry/test_overlap.cpp, "[!shouldfail]"): an edge far shorter than
-  // the pair (below 1e-6 of its size) lying within the on-the-line tolerance of the other's edge
-  // is classified differently from the two sides, and S(a, b) + S(b, a) is then up to that edge's
-  // length. The check is kept exact for every other input.
-  const auto shortest_edge = [](const Polygon& p) {
-    double m = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < p.size(); ++k) m = std::min(m, (p[(k + 1) % p.size()] - p[k]).norm());
-    return m;
-  };
-  const bool micro_edge = std::min(shortest_edge(a), shortest_edge(b)) < 1e-6 * size;
-  if (o.area > 1e-6 * size * size && !micro_edge && (o.line + r.line).norm() > 1e-9 * size)
-    fail("S(a, b) != -S(b, a)", a, b, o);
+  // Antisymmetry is exact: the pair is computed in one canonical order whichever way it is given.
+  if (o.area != r.area || o.flags != swap_ab(r.flags) || o.line != -r.line || o.centroid != r.centroid)
+    fail("overlap(b, a) is not overlap(a, b) seen from b", a, b, o);
 
   // Boost.Geometry as the oracle of the area.
   std::vector<bg::model::polygon<Vec2, false, false>> out;

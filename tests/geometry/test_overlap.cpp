@@ -126,7 +126,7 @@ TEST_CASE("100,000 random pairs against Boost.Geometry: area, centroid, crossing
   CHECK(crossings_compared > 19000);
   CHECK(worst_area <= 1e-12);
   CHECK(worst_centroid <= 1e-12);
-  CHECK(worst_anti <= 1e-12);
+  CHECK(worst_anti == 0);  // exact: one canonical clipping order for both argument orders
   CHECK(worst_cross <= 1e-12);
 }
 
@@ -390,29 +390,62 @@ TEST_CASE("bad input: flagged, empty, never NaN", "[geometry][overlap][degenerat
   }
 }
 
-// Known open bug, found by the fuzzer (CI run of 2026-12-12): a's edge (0, 0)–(9.5e-10, 0), about
-// 6e-8 of the pair's size, lies within the on-the-line tolerance of b's first edge. overlap(a, b)
-// sees it as collinear and reports three crossings; overlap(b, a) reports two; S(a, b) + S(b, a)
-// is 4.8e-10 (the length of that edge), where antisymmetry wants 0. Areas agree to 1e-17.
-// [!shouldfail]: this case passes when the check fails; once the kernel is fixed it will report
-// a failure, and the tag must go.
-TEST_CASE("antisymmetry of S with a sub-tolerance collinear micro-edge (known bug)", "[overlap][!shouldfail]") {
+// overlap(b, a) is overlap(a, b) seen from b, bit for bit: area, centroid and flags equal (a_in_b
+// and b_in_a swapped), S and the normal negated, the crossings the same points with entries and
+// exits swapped.
+namespace {
+void check_swapped(std::span<const Vec2> a, std::span<const Vec2> b) {
+  const Overlap ab = geo::overlap(a, b), ba = geo::overlap(b, a);
+  CHECK(ab.area == ba.area);
+  CHECK(ab.centroid == ba.centroid);
+  CHECK(ab.line == -ba.line);
+  CHECK(ab.normal == -ba.normal);
+  CHECK(ab.length == ba.length);
+  const auto in_b = static_cast<std::uint32_t>(OverlapFlag::a_in_b), in_a = static_cast<std::uint32_t>(OverlapFlag::b_in_a);
+  CHECK((ab.flags & ~(in_a | in_b)) == (ba.flags & ~(in_a | in_b)));
+  CHECK(ab.has(OverlapFlag::a_in_b) == ba.has(OverlapFlag::b_in_a));
+  CHECK(ab.has(OverlapFlag::b_in_a) == ba.has(OverlapFlag::a_in_b));
+  REQUIRE(ab.n_crossings == ba.n_crossings);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(ab.n_crossings); ++k) {
+    CHECK(ab.crossings[k].point == ba.crossings[k].point);
+    CHECK(ab.crossings[k].exit != ba.crossings[k].exit);
+  }
+}
+}  // namespace
+
+// Found by the fuzzer: a's edge (0, 0)–(9.5e-10, 0), about 6e-8 of the pair's size, lies within the
+// on-the-line tolerance of b's first edge. Clipping a by b saw three crossings, clipping b by a two,
+// and S(a, b) + S(b, a) was 4.8e-10 (that edge's length). Now each pair is clipped in one canonical
+// order whichever way it is given, and the antisymmetry is exact.
+TEST_CASE("antisymmetry of S with a sub-tolerance collinear micro-edge", "[geometry][overlap][degenerate]") {
   const std::vector<gouge::Vec2> a{{0, 0}, {9.5367431640625002e-10, 0}, {4.8095703125000002e-05, 1.4215469360351563e-05},
                                    {0.0039529409408569334, 0.0039529409408569334}, {0.0039529409408569334, 0.015999815940856935}};
   const std::vector<gouge::Vec2> b{{0, 0}, {0.0074999999999999997, 1.2397766113281251e-08},
                                    {0.015313097953796387, 0.007529296875}, {0.0039375123977661132, 0.015313342094421386}};
-  const auto ab = gouge::geometry::overlap(a, b), ba = gouge::geometry::overlap(b, a);
-  REQUIRE(ab.area == Approx(ba.area).epsilon(1e-12));
-  CHECK((ab.line + ba.line).norm() <= 1e-12 * 0.016);
+  check_swapped(a, b);
+  const Oracle ref = boost_overlap(Polygon(std::span<const Vec2>(a)), Polygon(std::span<const Vec2>(b)));
+  CHECK(geo::overlap(a, b).area == Approx(ref.area).epsilon(1e-12));
 }
 
-// Known open bug, found by the fuzzer: two thin triangles crossing at a grazing angle. overlap(a, b)
-// finds 4 crossings, overlap(b, a) 6 (spurious pairs within the tolerance), and |S(a, b) + S(b, a)|
-// is 5.4e-11 = 3.4e-9 of the pair's size (|S| is 1.9e-5). Areas agree to 1e-14.
-TEST_CASE("antisymmetry of S for grazing thin triangles (known bug)", "[overlap][!shouldfail]") {
+// Found by the fuzzer: two thin triangles crossing at a grazing angle; the two clipping orders
+// found 4 and 6 crossings and |S(a, b) + S(b, a)| was 3.4e-9 of the pair's size.
+TEST_CASE("antisymmetry of S for grazing thin triangles", "[geometry][overlap][degenerate]") {
   const std::vector<gouge::Vec2> a{{0, 2.8610229492187501e-09}, {1.318359375e-05, 0}, {2.5558471679687502e-07, 0.015999998092651367}};
   const std::vector<gouge::Vec2> b{{0, 0}, {0.015947997093200685, 0.015993951797485351}, {4.7683715820312501e-09, 0.015999996185302734}};
-  const auto ab = gouge::geometry::overlap(a, b), ba = gouge::geometry::overlap(b, a);
-  REQUIRE(ab.area == Approx(ba.area).epsilon(1e-12));
-  CHECK((ab.line + ba.line).norm() <= 1e-9 * 0.016);
+  check_swapped(a, b);
+  const Oracle ref = boost_overlap(Polygon(std::span<const Vec2>(a)), Polygon(std::span<const Vec2>(b)));
+  CHECK(geo::overlap(a, b).area == Approx(ref.area).epsilon(1e-9));
+}
+
+TEST_CASE("argument order: overlap(b, a) is overlap(a, b) seen from b, bit for bit", "[geometry][overlap]") {
+  std::mt19937_64 rng(77);
+  for (int t = 0; t < 2000; ++t) {
+    const int n = gt::uniform_int(rng, 3, 12), m = gt::uniform_int(rng, 3, 12);
+    const Polygon a = gt::random_convex(rng, n, gt::uniform(rng, 0.4, 1.0));
+    const Polygon b = t % 2 == 0 ? gt::face_contact(a, gt::uniform_int(rng, 0, n - 1), gt::random_convex(rng, m), gt::uniform_int(rng, 0, m - 1),
+                                                    gt::uniform(rng, 0.01, 0.3), gt::uniform(rng, -0.4, 0.4))
+                                 : gt::vertex_contact(a, gt::uniform_int(rng, 0, n - 1), gt::random_convex(rng, m), gt::uniform_int(rng, 0, m - 1),
+                                                      gt::uniform(rng, 0.01, 0.3), gt::uniform(rng, 0.1, 0.9), gt::uniform(rng, -0.3, 0.3));
+    check_swapped(a, b);
+  }
 }

@@ -5,8 +5,12 @@
 /// Conventions (docs/geometry.md has the figures):
 /// - Both polygons are convex and counter-clockwise; any vertex count from 3 to default_capacity.
 /// - Walking a's boundary counter-clockwise, each chain of a inside b starts at a crossing P_in and
-///   ends at a crossing P_out. The contact line is S = Σ (P_out − P_in) over the chains, so
-///   S(a, b) = −S(b, a) without any sign test, and for the usual two crossings S = P_out − P_in.
+///   ends at a crossing P_out. The contact line is S = Σ (P_out − P_in) over the chains; for the
+///   usual two crossings S = P_out − P_in.
+/// - Argument order: a pair is always clipped in one canonical order (the lexicographic order of
+///   the vertex coordinates), so overlap(b, a) is overlap(a, b) seen from b bit for bit: the same
+///   area, centroid and crossing points, S and the normal negated, entries and exits swapped,
+///   a_in_b and b_in_a swapped. S(a, b) = −S(b, a) holds exactly, also in degenerate cases.
 ///   An edge on both boundaries (a's edge on b's edge line, same side) counts half for each.
 /// - The normal n = (S_y, −S_x)/|S| points from a into b; length = |S|; the deformation length of
 ///   the contact model is δ = area/length (depth d for flat contacts, d/2 for a vertex in an edge).
@@ -106,11 +110,12 @@ struct Overlap {
 
 /// Overlap of two convex counter-clockwise polygons a and b (DESIGN.md §2).
 ///
-/// Clips a against the edges of b that cut it (Sutherland-Hodgman on stack buffers, each vertex
-/// tagged with the boundary its outgoing edge lies on), then takes area, centroid and crossing
-/// points from the clipped polygon in one pass. b's edges that leave the clipped ring (or its
-/// bounding box) inside are skipped; an edge of b with the ring strictly outside ends the call at
-/// once (separating axis), one with the ring outside or on it returns a touching result.
+/// Clips one polygon of the pair (in the canonical order) against the edges of the other that cut
+/// it (Sutherland-Hodgman on stack buffers, each vertex tagged with the boundary its outgoing edge
+/// lies on), starting with the edge that faces it, then takes area, centroid and crossing points
+/// from the clipped ring in one pass. Edges that leave the ring (or its bounding box) inside are
+/// skipped; an edge with the ring strictly outside ends the call at once (separating axis), one
+/// with the ring outside or on it returns a touching result.
 [[nodiscard]] Overlap overlap(std::span<const Vec2> a, std::span<const Vec2> b) noexcept;
 
 /// The same, and also stores the overlap polygon in region (empty when there is none; for a
