@@ -6,11 +6,13 @@ add_library(gouge_catch_main OBJECT main.cpp)
 target_link_libraries(gouge_catch_main PUBLIC Catch2::Catch2)
 
 # gouge_add_test(NAME SOURCES... LIBS...): a Catch2 test program whose cases CTest discovers.
-# Tests run with the test data folder as GOUGE_TEST_DATA and the shared data at GOUGE_SHARED_DATA.
+# Tests see the source and build trees as the string macros GOUGE_SOURCE_DIR and GOUGE_BINARY_DIR.
+# Shared test helpers are included as "support/<name>.hpp" (tests/support/).
 function(gouge_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:gouge_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 gouge_warnings ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE
     GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GOUGE_BINARY_DIR="${PROJECT_BINARY_DIR}")

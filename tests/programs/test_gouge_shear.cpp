@@ -7,11 +7,12 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/run_program.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,25 +37,13 @@ const std::string small =
     "--set events.min_quiet_gap=0.5 --set events.threshold_factor=1.1 --set output.timeseries_every=20 --set output.snapshot_every=1000 "
     "--set output.checkpoint_every=1000 --set output.snapshots_before_events=2";
 
-struct Run {
-  int status;  ///< exit status (-1 when killed by a signal)
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Run = gouge::testing::ProgramResult;
+using gouge::testing::slurp;
 
 /// Runs gouge-shear with `args` (a shell word list), capturing stdout and stderr.
 Run run(const std::string& args) {
   fs::create_directories(work);
-  const std::string cmd = exe + " " + args + " >" + (work / "stdout").string() + " 2>" + (work / "stderr").string();
-  const int raw = std::system(cmd.c_str());
-  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return {status, slurp(work / "stdout"), slurp(work / "stderr")};
+  return gouge::testing::run_program(exe, args);
 }
 
 /// Rows of a gouge CSV: header names, then the numbers of each data row.

@@ -2,49 +2,25 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/run_program.hpp"
+
 #include <algorithm>
-#include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 namespace fs = std::filesystem;
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using gouge::testing::slurp;
 
 /// Runs gouge-stats with the arguments (a shell fragment) and collects exit status and output.
-Result run(const std::string& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("gouge_stats_prog_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const auto out = dir / (std::to_string(++counter) + ".out"), err = dir / (std::to_string(counter) + ".err");
-  const std::string command = std::string("'") + GOUGE_STATS_PROGRAM + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int raw = std::system(command.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+gouge::testing::ProgramResult run(const std::string& args) { return gouge::testing::run_program(GOUGE_STATS_PROGRAM, args); }
 
 std::string data(const std::string& name) { return std::string("'") + GOUGE_SOURCE_DIR + "/tests/stats/data/" + name + "'"; }
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("gouge_stats_prog_" + name);
+  const fs::path p = gouge::testing::scratch_dir("stats_prog") / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -139,7 +115,7 @@ TEST_CASE("gouge-stats avalanches: events of a time series") {
   const double k[] = {0, 2, 3, 0, 0, 5, 1, 0, 0, 4, 4, 0};
   for (int j = 0; j < 12; ++j) csv += std::to_string(0.5 * j) + "," + std::to_string(0.01 * j) + "," + std::to_string(k[j]) + "," + std::to_string(10 - j) + "\n";
   const auto file = write_temp("ts.csv", csv);
-  const auto events = fs::temp_directory_path() / "gouge_stats_prog_events.csv";
+  const auto events = gouge::testing::scratch_dir("stats_prog") / "events.csv";
   fs::remove(events);
   const auto r = run("avalanches '" + file.string() + "' --threshold 1 --shear-rate 2 --extra shear_force --events '" +
                      events.string() + "' --json");

@@ -8,52 +8,28 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/run_program.hpp"
+
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 namespace fs = std::filesystem;
 namespace gs = gouge::stats;
 using nlohmann::json;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path temp_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("gouge_seismic_prog_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+using Result = gouge::testing::ProgramResult;
 
 /// Runs gouge-stats with the arguments (a shell fragment); exit status, stdout, stderr.
-Result run(const std::string& args) {
-  static int counter = 0;
-  const fs::path out = temp_dir() / (std::to_string(++counter) + ".out"), err = temp_dir() / (std::to_string(counter) + ".err");
-  const std::string command =
-      std::string("'") + GOUGE_STATS_PROGRAM + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
+Result run(const std::string& args) { return gouge::testing::run_program(GOUGE_STATS_PROGRAM, args); }
 
 std::string data(const std::string& name) { return std::string("'") + GOUGE_SOURCE_DIR + "/tests/stats/data/" + name + "'"; }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path p = temp_dir() / name;
+  const fs::path p = gouge::testing::scratch_dir("seismic_prog") / name;
   std::ofstream(p) << text;
   return std::string("'").append(p.string()).append("'");
 }
