@@ -54,38 +54,54 @@ void bm_overlap(benchmark::State& state, bool face) {
 }
 
 // For scale, the reference the issue quotes: a plain Sutherland-Hodgman clip of a by every edge of b
-// on stack buffers, area and centroid only (no tolerances, crossings, contact line or flags), kept
-// out of line like overlap().
+// on stack buffers of raw doubles, area and centroid only (no tolerances, crossings, contact line
+// or flags), kept out of line like overlap().
 [[gnu::noinline]] gouge::geometry::Overlap plain_sutherland_hodgman(const Polygon& a, const Polygon& b) {
-  std::array<Vec2, 2 * gouge::geometry::max_overlap_vertices> r0, r1;
+  constexpr std::size_t room = 2 * gouge::geometry::max_overlap_vertices + 1;
+  std::array<double, room> x0, y0, x1, y1;
   std::size_t n = static_cast<std::size_t>(a.size());
-  std::copy(a.begin(), a.end(), r0.begin());
-  Vec2* cur = r0.data();
-  Vec2* next = r1.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    x0[i] = a[static_cast<int>(i)].x();
+    y0[i] = a[static_cast<int>(i)].y();
+  }
+  double *cx = x0.data(), *cy = y0.data(), *nx = x1.data(), *ny = y1.data();
   gouge::geometry::Overlap r;
-  for (std::size_t j = 0, m = static_cast<std::size_t>(b.size()); j < m; ++j) {
+  const auto m = static_cast<std::size_t>(b.size());
+  for (std::size_t j = 0; j < m; ++j) {
     const Vec2 s = b[static_cast<int>(j)], e = b[static_cast<int>(j + 1 == m ? 0 : j + 1)] - s;
+    cx[n] = cx[0];
+    cy[n] = cy[0];
     std::size_t w = 0;
+    double dp = e.x() * (cy[0] - s.y()) - e.y() * (cx[0] - s.x());
     for (std::size_t k = 0; k < n; ++k) {
-      const Vec2 p = cur[k], q = cur[k + 1 == n ? 0 : k + 1];
-      const double dp = gouge::cross(e, p - s), dq = gouge::cross(e, q - s);
-      if (dp >= 0) next[w++] = p;
-      if ((dp >= 0) != (dq >= 0)) next[w++] = p + dp / (dp - dq) * (q - p);
+      const double dq = e.x() * (cy[k + 1] - s.y()) - e.y() * (cx[k + 1] - s.x());
+      if (dp >= 0) {
+        nx[w] = cx[k];
+        ny[w++] = cy[k];
+      }
+      if ((dp >= 0) != (dq >= 0)) {
+        const double t = dp / (dp - dq);
+        nx[w] = cx[k] + t * (cx[k + 1] - cx[k]);
+        ny[w++] = cy[k] + t * (cy[k + 1] - cy[k]);
+      }
+      dp = dq;
     }
     n = w;
-    std::swap(cur, next);
+    std::swap(cx, nx);
+    std::swap(cy, ny);
     if (n == 0) return r;
   }
-  double a2 = 0;
-  Vec2 moment = Vec2::Zero();
+  cx[n] = cx[0];
+  cy[n] = cy[0];
+  double a2 = 0, mx = 0, my = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec2 p = cur[k], q = cur[k + 1 == n ? 0 : k + 1];
-    const double c = gouge::cross(p, q);
+    const double c = cx[k] * cy[k + 1] - cy[k] * cx[k + 1];
     a2 += c;
-    moment += c * (p + q);
+    mx += c * (cx[k] + cx[k + 1]);
+    my += c * (cy[k] + cy[k + 1]);
   }
   r.area = 0.5 * a2;
-  r.centroid = moment / (3 * a2);
+  r.centroid = Vec2(mx, my) / (3 * a2);
   return r;
 }
 
