@@ -32,7 +32,9 @@ void VerletList::build(const NeighborInput& in) {
   const double range = 2.0 * r_max + skin_;
   if (width_ < 2.0 * range)
     throw std::invalid_argument("VerletList: period " + std::to_string(width_) +
-                                " m is shorter than twice the interaction range " + std::to_string(range) + " m");
+                                " m is shorter than twice the interaction range " + std::to_string(range) +
+                                " m (two particle diameters plus the skin), so a pair could touch through both "
+                                "periodic images: use a wider sample (more cells across, sample.nx)");
   const auto nx = static_cast<std::uint32_t>(std::max(1.0, std::floor(width_ / range)));
   const auto ny = static_cast<std::uint32_t>(std::floor((y_hi - y_lo) / range)) + 1U;
   const double cx = width_ / nx;

@@ -243,6 +243,22 @@ TEST_CASE("time-step guard says which dt would do", "[sim][guard]") {
   CHECK(gear.shortest_contact_duration() / p.dt > 10.0);
 }
 
+TEST_CASE("a period too narrow for the minimum image is refused", "[sim][guard]") {
+  Sample s;
+  s.height = 4.0;
+  s.cells.push_back(rectangle(1.0, 2.0, 1.0, 1.0));  // reaches sqrt(2)/2 from its centroid
+  s.cells.push_back(rectangle(2.0, 2.0, 1.0, 1.0));
+  s.kinds = {Kind::bulk, Kind::bulk};
+  s.width = 2.8;  // a pair could touch through both images
+  CHECK_THROWS_WITH((gouge::Simulation<>(s, {})), Catch::Contains("both periodic images") && Catch::Contains("sample.nx"));
+  // the sample generator's narrowest lattice: cells wider than a quarter of the period
+  gouge::sample::SampleOptions o;
+  o.nx = 3;
+  CHECK_THROWS_WITH((gouge::Simulation<>(gouge::sample::generate(o), {})), Catch::Contains("both periodic images"));
+  o.nx = 6;
+  CHECK_NOTHROW(gouge::Simulation<>(gouge::sample::generate(o), {}));
+}
+
 TEST_CASE("NaN and containment stop the step with the particle ids", "[sim][guard]") {
   Sample s;
   s.width = 40.0;
