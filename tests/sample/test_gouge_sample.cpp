@@ -1,47 +1,34 @@
 // Tests of the gouge-sample program: JSON report, the file it writes, refusal of bad options.
 #include <gouge/sample/sample.hpp>
 
+#include "support/run_program.hpp"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
+using gouge::testing::ProgramResult;
+using gouge::testing::slurp;
 
 namespace {
 
-const fs::path dir = fs::path(GOUGE_BINARY_DIR) / "tests" / "sample" / "program";
+// This process's own scratch folder: CTest runs the cases in parallel.
+const fs::path dir = gouge::testing::scratch_dir("sample_program");
 
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Runs gouge-sample with `args`, capturing stdout and stderr.
-Run run(const std::string& args) {
-  fs::create_directories(dir);
-  const fs::path exe = fs::path(GOUGE_BINARY_DIR) / "examples" / "gouge-sample" / "gouge-sample";
-  const std::string cmd = exe.string() + " " + args + " >" + (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int status = std::system(cmd.c_str());
-  return {status, slurp(dir / "stdout"), slurp(dir / "stderr")};
+/// Runs gouge-sample with `args`, capturing its exit status, stdout and stderr.
+ProgramResult run(const std::string& args) {
+  return gouge::testing::run_program((fs::path(GOUGE_BINARY_DIR) / "examples" / "gouge-sample" / "gouge-sample").string(), args);
 }
 
 }  // namespace
 
 TEST_CASE("gouge-sample writes the sample and prints the JSON report") {
   const fs::path out = dir / "s.txt", svg = dir / "s.svg";
-  const Run r = run("--nx 10 --ny 8 --lambda 2.3 --orientation V --seed 5 --out " + out.string() + " --svg " + svg.string());
+  const ProgramResult r = run("--nx 10 --ny 8 --lambda 2.3 --orientation V --seed 5 --out " + out.string() + " --svg " + svg.string());
   REQUIRE(r.status == 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"n_particles", "n_wall", "mean_lambda", "sd_lambda", "nematic_order", "total_area", "box_width",
@@ -85,15 +72,15 @@ TEST_CASE("gouge-sample refuses bad options with a message and writes nothing") 
                                        {"--bogus 1", "bogus"}}) {
     CAPTURE(b.args);
     fs::remove(out);
-    const Run r = run(b.args + " --out " + out.string());
+    const ProgramResult r = run(b.args + " --out " + out.string());
     REQUIRE(r.status != 0);
     REQUIRE(r.err.find(b.what) != std::string::npos);
     REQUIRE_FALSE(fs::exists(out));
   }
-  const Run missing = run("--nx 4");
+  const ProgramResult missing = run("--nx 4");
   REQUIRE(missing.status != 0);
   REQUIRE(missing.err.find("--out") != std::string::npos);
-  const Run unwritable = run("--out " + (dir / "no" / "such" / "dir.txt").string());
+  const ProgramResult unwritable = run("--out " + (dir / "no" / "such" / "dir.txt").string());
   REQUIRE(unwritable.status != 0);
   REQUIRE(unwritable.err.find("cannot write") != std::string::npos);
 }
