@@ -384,11 +384,11 @@ class Driver {
       current_.capture(sim_);
       current_.write(snapshots_dir_ / "failure", cfg_.output.vtk_encoding);
       checkpoint(seconds, first, false, "failure_checkpoint.bin");
-      std::fprintf(stderr,
-                   "gouge-shear: failed state saved in %s (failure_particles.vtp, failure_contacts.vtp) and %s; the "
-                   "last regular checkpoint is %s\n",
-                   snapshots_dir_.string().c_str(), (req_.dir / "failure_checkpoint.bin").string().c_str(),
-                   (req_.dir / "checkpoint.bin").string().c_str());
+      const fs::path regular = req_.dir / "checkpoint.bin";
+      const std::string last = fs::exists(regular) ? "the last regular checkpoint is " + regular.string()
+                                                   : std::string("no regular checkpoint was written before the failure");
+      std::fprintf(stderr, "gouge-shear: failed state saved in %s (failure_particles.vtp, failure_contacts.vtp) and %s; %s\n",
+                   snapshots_dir_.string().c_str(), (req_.dir / "failure_checkpoint.bin").string().c_str(), last.c_str());
     } catch (const std::exception& x) {
       std::fprintf(stderr, "gouge-shear: could not save the failed state: %s\n", x.what());
     }

@@ -278,6 +278,22 @@ TEST_CASE("gouge-shear: output directory errors") {
   CHECK(read_table(dir / "timeseries.csv").rows.size() == 20);  // nothing appended
 }
 
+TEST_CASE("gouge-shear: a simulation that fails exits 3 and saves the failed state") {
+  // walls driven 40,000× faster than the small experiment: a particle ends up inside another
+  const fs::path dir = work / "failing";
+  fs::remove_all(dir);
+  const Run r = run(small + " --set run.shear_rate=50 --set output.checkpoint_every=1000000 --steps 20000 --out " + dir.string());
+  CHECK(r.status == 3);
+  CHECK(r.err.find("the simulation failed at step") != std::string::npos);
+  CHECK(r.err.find("lies inside particle") != std::string::npos);
+  CHECK(fs::exists(dir / "failure_checkpoint.bin"));
+  CHECK(fs::exists(dir / "snapshots" / "failure_particles.vtp"));
+  CHECK(fs::exists(dir / "snapshots" / "failure_contacts.vtp"));
+  CHECK_FALSE(fs::exists(dir / "checkpoint.bin"));  // none was due yet, and none is claimed
+  CHECK(r.err.find("no regular checkpoint was written before the failure") != std::string::npos);
+  CHECK(slurp(dir / "summary.json").find("\"completed\": false") != std::string::npos);
+}
+
 TEST_CASE("gouge-shear: a run killed with SIGKILL and resumed equals the uninterrupted run") {
   const std::string args = small + " --steps 12000";
   const fs::path ref = work / "reference", cut = work / "killed";
