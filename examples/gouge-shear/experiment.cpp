@@ -30,6 +30,9 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view checkpoint_kind = "gouge-shear checkpoint";
 constexpr std::uint32_t checkpoint_version = 1;
+/// The regular checkpoint (resumed from) and the state saved when the simulation fails.
+constexpr const char* checkpoint_file = "checkpoint.bin";
+constexpr const char* failure_checkpoint_file = "failure_checkpoint.bin";
 
 /// Channels carried through the detector: τ (for the stress drop), E_s, n_s.
 enum Channel : std::size_t { ch_stress = 0, ch_stored = 1, ch_sliding = 2 };
@@ -142,7 +145,7 @@ class Driver {
     if (req_.mode == io::ExistingRun::overwrite) {
       fs::remove_all(snapshots_dir_, ec);
       fs::remove(req_.dir / "events.pvd", ec);
-      fs::remove(req_.dir / "failure_checkpoint.bin", ec);
+      fs::remove(req_.dir / failure_checkpoint_file, ec);
     }
     fs::create_directories(snapshots_dir_, ec);
     if (ec) throw io::IoError(fmt::format("{}: cannot create: {}", snapshots_dir_.string(), ec.message()));
@@ -153,7 +156,7 @@ class Driver {
   }
 
   void resume() {
-    const fs::path path = req_.dir / "checkpoint.bin";
+    const fs::path path = req_.dir / checkpoint_file;
     io::BinaryReader reader(path, checkpoint_kind, checkpoint_version);
     std::string stored;
     std::vector<std::byte> sim_bytes;
@@ -328,7 +331,7 @@ class Driver {
   }
 
   /// Writes checkpoint.bin (atomically, after the CSV files are synced) and summary.json.
-  void checkpoint(double seconds, std::uint64_t first, bool completed, const fs::path& name = "checkpoint.bin") {
+  void checkpoint(double seconds, std::uint64_t first, bool completed, const fs::path& name = checkpoint_file) {
     state_.timeseries = ts_->position();
     state_.events = ev_->position();
     ts_->sync();
@@ -383,12 +386,12 @@ class Driver {
     try {
       current_.capture(sim_);
       current_.write(snapshots_dir_ / "failure", cfg_.output.vtk_encoding);
-      checkpoint(seconds, first, false, "failure_checkpoint.bin");
-      const fs::path regular = req_.dir / "checkpoint.bin";
+      checkpoint(seconds, first, false, failure_checkpoint_file);
+      const fs::path regular = req_.dir / checkpoint_file;
       const std::string last = fs::exists(regular) ? "the last regular checkpoint is " + regular.string()
                                                    : std::string("no regular checkpoint was written before the failure");
       std::fprintf(stderr, "gouge-shear: failed state saved in %s (failure_particles.vtp, failure_contacts.vtp) and %s; %s\n",
-                   snapshots_dir_.string().c_str(), (req_.dir / "failure_checkpoint.bin").string().c_str(), last.c_str());
+                   snapshots_dir_.string().c_str(), (req_.dir / failure_checkpoint_file).string().c_str(), last.c_str());
     } catch (const std::exception& x) {
       std::fprintf(stderr, "gouge-shear: could not save the failed state: %s\n", x.what());
     }
