@@ -47,30 +47,13 @@ class Gear5 {
 
   /// Taylor prediction of all six derivatives to t + Δt.
   void predict() noexcept {
-    const std::size_t n = size();
-    double* r0 = r_[0].data();
-    double* r1 = r_[1].data();
-    double* r2 = r_[2].data();
-    double* r3 = r_[3].data();
-    double* r4 = r_[4].data();
-    const double* r5 = r_[5].data();
-    for (std::size_t k = 0; k < n; ++k) {
-      r0[k] += r1[k] + r2[k] + r3[k] + r4[k] + r5[k];
-      r1[k] += 2.0 * r2[k] + 3.0 * r3[k] + 4.0 * r4[k] + 5.0 * r5[k];
-      r2[k] += 3.0 * r3[k] + 6.0 * r4[k] + 10.0 * r5[k];
-      r3[k] += 4.0 * r4[k] + 10.0 * r5[k];
-      r4[k] += 5.0 * r5[k];
-    }
+    predict_all(size(), r_[0].data(), r_[1].data(), r_[2].data(), r_[3].data(), r_[4].data(), r_[5].data());
   }
 
   /// Corrects every DOF with its acceleration at the predicted state (acc.size() == size()).
   void correct(std::span<const double> acc) noexcept {
-    const std::size_t n = size();
-    const double h2 = 0.5 * dt_ * dt_;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double delta = h2 * acc[k] - r_[2][k];
-      for (std::size_t d = 0; d < 6; ++d) r_[d][k] += c_[d] * delta;
-    }
+    correct_all(size(), acc.data(), 0.5 * dt_ * dt_, c_, r_[0].data(), r_[1].data(), r_[2].data(), r_[3].data(),
+                r_[4].data(), r_[5].data());
   }
 
   /// Imposes position x and velocity v on DOF k (higher derivatives set to zero): a driven DOF.
@@ -108,6 +91,32 @@ class Gear5 {
   }
 
  private:
+  // The six arrays never alias: restrict lets the compiler vectorise both loops.
+  static void predict_all(std::size_t n, double* __restrict r0, double* __restrict r1, double* __restrict r2,
+                          double* __restrict r3, double* __restrict r4, const double* __restrict r5) noexcept {
+    for (std::size_t k = 0; k < n; ++k) {
+      r0[k] += r1[k] + r2[k] + r3[k] + r4[k] + r5[k];
+      r1[k] += 2.0 * r2[k] + 3.0 * r3[k] + 4.0 * r4[k] + 5.0 * r5[k];
+      r2[k] += 3.0 * r3[k] + 6.0 * r4[k] + 10.0 * r5[k];
+      r3[k] += 4.0 * r4[k] + 10.0 * r5[k];
+      r4[k] += 5.0 * r5[k];
+    }
+  }
+  static void correct_all(std::size_t n, const double* __restrict acc, double h2, const std::array<double, 6>& c,
+                          double* __restrict r0, double* __restrict r1, double* __restrict r2, double* __restrict r3,
+                          double* __restrict r4, double* __restrict r5) noexcept {
+    const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4], c5 = c[5];
+    for (std::size_t k = 0; k < n; ++k) {
+      const double delta = h2 * acc[k] - r2[k];
+      r0[k] += c0 * delta;
+      r1[k] += c1 * delta;
+      r2[k] += c2 * delta;
+      r3[k] += c3 * delta;
+      r4[k] += c4 * delta;
+      r5[k] += c5 * delta;
+    }
+  }
+
   double dt_;
   double inv_dt_;
   std::array<double, 6> c_{};

@@ -410,6 +410,7 @@ class Simulation {
         r = std::max(r, (v - c).norm());
       }
       body_[k] = b;
+      world_[k] = b;
       radius_[k] = r;
       integ_.set(k, c.x(), 0.0);
       integ_.set(n_ + k, c.y(), 0.0);
@@ -493,18 +494,21 @@ class Simulation {
     std::swap(records_, records_next_);
   }
 
+  // world_[k] has body_[k]'s vertex count (set-up copies body_), so only the vertices are written.
   void update_world() noexcept {
+    const double* q = integ_.positions().data();
     for (std::size_t k = 0; k < n_; ++k) {
-      const double th = integ_.position(2 * n_ + k);
+      const double th = q[2 * n_ + k];
       const double c = std::cos(th), s = std::sin(th);
-      const double x = integ_.position(k), y = integ_.position(n_ + k);
+      const Vec2 centre(q[k], q[n_ + k]), cs(c, s), sc(s, -c);
       const geometry::Polygon& b = body_[k];
       geometry::Polygon& w = world_[k];
-      w.clear();
-      Vec2 lo(x, y), hi(x, y);
-      for (const Vec2& v : b) {
-        const Vec2 p(x + c * v.x() - s * v.y(), y + s * v.x() + c * v.y());
-        w.push_back(p);
+      Vec2 lo = centre, hi = centre;
+      for (int v = 0; v < b.size(); ++v) {
+        // (x + c bx − s by, y + s bx + c by) on both rows at once, rounded as written:
+        // the y row's (y + s bx) − (−c) by equals (y + s bx) + c by exactly
+        const Vec2 p = (centre + cs * b[v].x()) - sc * b[v].y();
+        w[v] = p;
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
       }
@@ -599,14 +603,18 @@ class Simulation {
       ++n_contacts_;
       n_sliding_ += r.sliding ? 1U : 0U;
     }
-    // accelerations (walls: inverse mass 0), and the finiteness check of the whole step
+    // accelerations (walls: inverse mass 0), and the finiteness check of the whole step: any
+    // non-finite value makes the sum non-finite. Each particle's nine values are summed apart
+    // first, so that only one addition a particle waits for the previous one.
     double check = 0;
     for (std::size_t k = 0; k < n_; ++k) {
       acc_[k] = force_[k] * inv_mass_[k];
       acc_[n_ + k] = force_[n_ + k] * inv_mass_[k];
       acc_[2 * n_ + k] = force_[2 * n_ + k] * inv_inertia_[k];
-      check += acc_[k] + acc_[n_ + k] + acc_[2 * n_ + k] + integ_.position(k) + integ_.position(n_ + k) +
-               integ_.position(2 * n_ + k) + integ_.velocity(k) + integ_.velocity(n_ + k) + integ_.velocity(2 * n_ + k);
+      const double a = acc_[k] + acc_[n_ + k] + acc_[2 * n_ + k];
+      const double x = integ_.position(k) + integ_.position(n_ + k) + integ_.position(2 * n_ + k);
+      const double v = integ_.velocity(k) + integ_.velocity(n_ + k) + integ_.velocity(2 * n_ + k);
+      check += (a + x) + v;
     }
     if (!std::isfinite(check)) report_non_finite();
   }
