@@ -27,15 +27,36 @@ struct Ring {
   std::array<double, 2 * ring_cap + 1> x, y;
   std::array<unsigned char, 2 * ring_cap + 1> on_a;
   int n = 0;
-  Vec2 lo, hi;
+  Vec2 centre, half;  // the bounding box: centre and half the extent
 
   void bound() noexcept {
-    lo = hi = Vec2(x[0], y[0]);
+    Vec2 lo(x[0], y[0]), hi = lo;
     for (std::size_t k = 1; k < static_cast<std::size_t>(n); ++k) {
       lo = lo.cwiseMin(Vec2(x[k], y[k]));
       hi = hi.cwiseMax(Vec2(x[k], y[k]));
     }
+    set_box(lo, hi);
   }
+  void set_box(const Vec2& lo, const Vec2& hi) noexcept {
+    centre = 0.5 * (lo + hi);
+    half = 0.5 * (hi - lo);
+  }
+  // the interface clip() reads its input through (shared with PolygonSource)
+  [[nodiscard]] int size() const noexcept { return n; }
+  [[nodiscard]] double px(std::size_t k) const noexcept { return x[k]; }
+  [[nodiscard]] double py(std::size_t k) const noexcept { return y[k]; }
+  [[nodiscard]] unsigned char owner(std::size_t k) const noexcept { return on_a[k]; }
+};
+
+// The polygon a itself, relative to the local origin o, read as the first ring to clip: every
+// edge is a's, and there is no copy to make.
+struct PolygonSource {
+  std::span<const Vec2> p;
+  Vec2 o;
+  [[nodiscard]] int size() const noexcept { return static_cast<int>(p.size()); }
+  [[nodiscard]] double px(std::size_t k) const noexcept { return p[k].x() - o.x(); }
+  [[nodiscard]] double py(std::size_t k) const noexcept { return p[k].y() - o.y(); }
+  [[nodiscard]] static unsigned char owner(std::size_t) noexcept { return owner_a; }
 };
 
 // An edge line of b: the point s, the direction e and the on-the-line tolerance of the distance
@@ -49,8 +70,15 @@ struct Line {
 // Bounding box of a vertex list (at least one vertex) and the sum of its coordinates, in one pass:
 // the sum is non-finite if any coordinate is (or the coordinates are absurdly large).
 inline double box_and_sum(std::span<const Vec2> p, Box& box) noexcept {
-  Vec2 lo = p[0], hi = p[0], sum = p[0];
-  for (std::size_t k = 1; k < p.size(); ++k) {
+  // two vertices a step (the lists have at least three), so that the loop carries less
+  Vec2 lo = p[0].cwiseMin(p[1]), hi = p[0].cwiseMax(p[1]), sum = p[0] + p[1];
+  std::size_t k = 2;
+  for (; k + 1 < p.size(); k += 2) {
+    sum += p[k] + p[k + 1];
+    lo = lo.cwiseMin(p[k].cwiseMin(p[k + 1]));
+    hi = hi.cwiseMax(p[k].cwiseMax(p[k + 1]));
+  }
+  if (k < p.size()) {
     sum += p[k];
     lo = lo.cwiseMin(p[k]);
     hi = hi.cwiseMax(p[k]);
@@ -60,10 +88,14 @@ inline double box_and_sum(std::span<const Vec2> p, Box& box) noexcept {
   return sum.x() + sum.y();
 }
 
-// True when the box [lo, hi] lies strictly on b's side of the line: then so does the ring.
-bool box_inside(const Line& l, const Vec2& lo, const Vec2& hi) noexcept {
-  const double x = l.e.y() >= 0 ? hi.x() : lo.x(), y = l.e.x() >= 0 ? lo.y() : hi.y();
-  return l.e.x() * (y - l.s.y()) - l.e.y() * (x - l.s.x()) > l.tol;
+// True when the ring's bounding box lies on b's side of the line by more than the tolerance:
+// then every vertex is inside (d > tol), and the line cuts nothing.
+bool box_inside(const Line& l, const Ring& r) noexcept {
+  // the distance of the box centre less the box's reach towards the line, without branches; twice
+  // the tolerance, as this rounds differently from the distances of the vertices
+  const Vec2 c = r.centre - l.s;
+  return l.e.x() * c.y() - l.e.y() * c.x() - (std::abs(l.e.x()) * r.half.y() + std::abs(l.e.y()) * r.half.x()) >
+         2 * l.tol;
 }
 
 // The ring's distances from a line (with d[n] = d[0]) and how many vertices are inside (d > tol)
@@ -99,48 +131,62 @@ bool mark_shared(Ring& r, const Side& sd, double tol) noexcept {
   return any;
 }
 
-// Clips `in` by b's side of a line, given the vertices' distances, into `out` (at most 2·in.n
-// vertices).
-void clip(const Ring& in, const Side& sd, double tol, Ring& out, bool& collinear) noexcept {
+// Clips `in` by b's side of a line into `out` (at most 2·in.n vertices), computing the vertices'
+// distances on the way, and counts the vertices inside (d > tol) and outside (d < −tol). When none
+// is outside, `out` is `in` with its edges on the line marked as shared; when none is inside, `in`
+// is untouched and the caller handles the pair as separated or touching.
+template <class Source>
+void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in, int& n_out) noexcept {
   std::size_t w = 0;
   const auto emit = [&](double x, double y, unsigned char on_a) {
     out.x[w] = x;
     out.y[w] = y;
     out.on_a[w++] = on_a;
   };
-  const auto n = static_cast<std::size_t>(in.n);
-  // The current vertex k (xc, yc, its distance dc and owner oc) is carried over from the previous
-  // step's next vertex.
-  double xc = in.x[0], yc = in.y[0], dc = sd.d[0];
-  unsigned char oc = in.on_a[0];
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t kn = k + 1;
-    const double xn = in.x[kn], yn = in.y[kn], dn = sd.d[kn];
-    const unsigned char on = in.on_a[kn];  // unused after the last step
+  const double tol = l.tol, ex = l.e.x(), ey = l.e.y(), sx = l.s.x(), sy = l.s.y();
+  const auto distance = [&](double x, double y) { return ex * (y - sy) - ey * (x - sx); };
+  // The current vertex (xc, yc, its distance dc and the owner oc of its outgoing edge) is carried
+  // over from the previous step's next vertex.
+  const double x0 = in.px(0), y0 = in.py(0), d0 = distance(x0, y0);
+  const unsigned char o0 = in.owner(0);
+  double xc = x0, yc = y0, dc = d0;
+  unsigned char oc = o0;
+  int inside = 0, outside = 0;
+  const auto step = [&](double xn, double yn, double dn, unsigned char on) {
     const bool next_out = dn < -tol;
     const auto crossing = [&](unsigned char on_a) {
       const double t = dc / (dc - dn);
       emit(xc + t * (xn - xc), yc + t * (yn - yc), on_a);
     };
     if (dc > tol) {  // inside: keep it; leaving? add the crossing, from which the edge follows b
+      ++inside;
       emit(xc, yc, oc);
       if (next_out) crossing(owner_b);
     } else if (dc >= -tol) {  // on the line: keep it; the edge follows b if the next is outside
       const bool next_on = dn <= tol && !next_out;  // then this edge lies on the line
       collinear = collinear || next_on;
       emit(xc, yc, next_out ? owner_b : next_on && oc == owner_a ? owner_both : oc);
-    } else if (dn > tol) {  // outside, next inside: the crossing, continuing along the old edge
-      crossing(oc);
+    } else {
+      ++outside;
+      if (dn > tol) crossing(oc);  // outside, next inside: the crossing, continuing along the old edge
     }
     xc = xn;
     yc = yn;
     dc = dn;
     oc = on;
+  };
+  const auto n = static_cast<std::size_t>(in.size());
+  for (std::size_t k = 1; k < n; ++k) {
+    const double xn = in.px(k), yn = in.py(k);
+    step(xn, yn, distance(xn, yn), in.owner(k));
   }
+  step(x0, y0, d0, o0);
   out.n = static_cast<int>(w);
   out.x[w] = out.x[0];
   out.y[w] = out.y[0];
   out.on_a[w] = out.on_a[0];
+  n_in = inside;
+  n_out = outside;
 }
 
 // True when p comes before q in the lexicographic order of their coordinates: the canonical order
@@ -181,57 +227,62 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // Work relative to the centre of the boxes' intersection, so that round-off scales with the
   // overlap, not with the distance from the world origin.
   const Vec2 o = 0.5 * (ba.lo.cwiseMax(bb.lo) + ba.hi.cwiseMin(bb.hi));
-  // b's edge lines, once: vertex, edge vector and on-the-line tolerance of each edge. In the same
-  // pass, find the edge of b that faces a most directly (largest cosine between its outward normal
-  // and the direction u from b's box centre to a's): in a face contact that is the face, and
-  // clipping by it first leaves a small ring for the other edges.
-  const Vec2 u = 0.5 * (ba.lo + ba.hi - bb.lo - bb.hi);
-  std::size_t first = 0;
-  double best_s = -1, best_q = 1;  // the best cosine² is best_s² / best_q, for best_s > 0
+  // b's edge lines, once: vertex, edge vector and on-the-line tolerance of each edge.
   std::array<Line, cap> lines;
   for (std::size_t j = 0; j < m; ++j) lines[j].s = b[j] - o;
   for (std::size_t j = 0; j < m; ++j) {
-    const Vec2 e = lines[j + 1 == m ? 0 : j + 1].s - lines[j].s;
-    lines[j].e = e;
-    lines[j].tol = tol * (std::abs(e.x()) + std::abs(e.y()));
-    const double s = e.y() * u.x() - e.x() * u.y(), q = e.squaredNorm();
-    if (s > 0 && (best_s < 0 || s * s * best_q > best_s * best_s * q)) {
+    Line& l = lines[j];
+    l.e = lines[j + 1 == m ? 0 : j + 1].s - l.s;
+    l.tol = tol * (std::abs(l.e.x()) + std::abs(l.e.y()));
+  }
+  // The edge of b that faces a most directly (largest cosine between its outward normal and the
+  // direction u from b's box centre to a's): in a face contact that is the face, and clipping by
+  // it first leaves a small ring for the other edges. b's outward normals turn monotonically, so
+  // it is one of the two edges at b's support vertex in direction u.
+  const Vec2 u = 0.5 * (ba.lo + ba.hi - bb.lo - bb.hi);
+  std::size_t first = 0;
+  double best = u.dot(lines[0].s);
+  for (std::size_t j = 1; j < m; ++j) {
+    const double d = u.dot(lines[j].s);
+    if (d > best) {
+      best = d;
       first = j;
-      best_s = s;
-      best_q = q;
     }
   }
-  Ring r0, r1;
-  for (std::size_t i = 0; i < n; ++i) {
-    r0.x[i] = a[i].x() - o.x();
-    r0.y[i] = a[i].y() - o.y();
-    r0.on_a[i] = owner_a;
+  {
+    const Line& l1 = lines[first];
+    const Line& l0 = lines[first == 0 ? m - 1 : first - 1];
+    const double s1 = l1.e.y() * u.x() - l1.e.x() * u.y(), s0 = l0.e.y() * u.x() - l0.e.x() * u.y();
+    // cos² = s²/|e|² with the sign of s: take the edge into the support vertex when it faces u more
+    // (or as much, and comes first: ties go to the lower index)
+    const double c0 = s0 * std::abs(s0) * l1.e.squaredNorm(), c1 = s1 * std::abs(s1) * l0.e.squaredNorm();
+    if (c0 > c1 || (c0 == c1 && s0 > 0 && first != 0)) {
+      first = first == 0 ? m - 1 : first - 1;
+    }
   }
-  r0.x[n] = r0.x[0];
-  r0.y[n] = r0.y[0];
-  r0.on_a[n] = owner_a;
-  r0.n = static_cast<int>(n);
-  r0.lo = ba.lo - o;
-  r0.hi = ba.hi - o;
-
-  // Clip a by the half-planes of b's edges. An edge with the ring strictly outside is a separating
-  // axis; one with the ring outside or on it means touching; one with the ring's bounding box or
-  // all its vertices inside is skipped.
+  // Clip a by the half-planes of b's edges, the facing one first (straight from a's vertices). An
+  // edge with the ring strictly outside is a separating axis; one with the ring outside or on it
+  // means touching; one with the ring's bounding box inside is skipped.
+  Ring r0, r1;
   Ring* cur = &r0;
   Ring* next = &r1;
-  Side sd;
   bool collinear = false;
-  for (std::size_t jj = 0; jj < m; ++jj) {
-    const std::size_t j = first + jj < m ? first + jj : first + jj - m;
-    const Line& l = lines[j];
-    if (box_inside(l, cur->lo, cur->hi)) continue;
-    side(*cur, l, sd);
-    if (sd.out == 0) {  // nothing to cut; on the line?
-      if (sd.in < cur->n && mark_shared(*cur, sd, l.tol)) collinear = true;
-      continue;
+  int n_in = 0, n_out = 0;
+  bool on_line = false;
+  // After clipping *cur by l into *next: false when the result is final (apart, touching or bad
+  // input), else the ring to go on with is *cur.
+  const auto settle = [&](const Line& l, bool need_box) {
+    if (n_out == 0) {  // nothing cut: next is cur with the edges on the line marked as shared
+      collinear = collinear || (on_line && n_in < next->n);
+      next->centre = cur->centre;
+      next->half = cur->half;
+      std::swap(cur, next);
+      return true;
     }
-    if (sd.in == 0) {
-      if (sd.out == cur->n) return r;  // all strictly outside: a separating axis
+    if (n_in == 0) {
+      Side sd;
+      side(*cur, l, sd);
+      if (sd.out == cur->n) return false;  // all strictly outside: a separating axis
       Vec2 c = Vec2::Zero();  // touching: report the common points' mean
       for (std::size_t k = 0; k < static_cast<std::size_t>(cur->n); ++k) {
         if (sd.d[k] >= -l.tol) c += Vec2(cur->x[k], cur->y[k]);
@@ -239,15 +290,43 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
       r.centroid = c / (cur->n - sd.out) + o;
       r.flags |= bit(OverlapFlag::touching);
       if (mark_shared(*cur, sd, l.tol) || collinear) r.flags |= bit(OverlapFlag::collinear);
-      return r;
+      return false;
     }
-    clip(*cur, sd, l.tol, *next, collinear);
+    collinear = collinear || on_line;
     if (next->n > ring_cap) {  // more than convex input can make
       r.flags = bit(OverlapFlag::bad_input);
-      return r;
+      return false;
     }
-    if (jj + 1 < m) next->bound();  // the box is only needed for the next edge
+    if (need_box) next->bound();  // the box is only needed for a next edge
     std::swap(cur, next);
+    return true;
+  };
+  clip(PolygonSource{a, o}, lines[first], *next, on_line, n_in, n_out);
+  if (n_in == 0 && n_out > 0) {  // apart or touching: settle() looks at the ring a itself
+    for (std::size_t i = 0; i <= n; ++i) {
+      const std::size_t k = i < n ? i : 0;
+      r0.x[i] = a[k].x() - o.x();
+      r0.y[i] = a[k].y() - o.y();
+      r0.on_a[i] = owner_a;
+    }
+    r0.n = static_cast<int>(n);
+  }
+  r0.set_box(ba.lo - o, ba.hi - o);
+  if (!settle(lines[first], true)) return r;
+  // the other edges in turn, from the one after the facing edge round to the one before it
+  const std::size_t last = first == 0 ? m - 1 : first - 1;
+  const auto cut = [&](std::size_t j) {
+    const Line& l = lines[j];
+    if (box_inside(l, *cur)) return true;
+    on_line = false;
+    clip(*cur, l, *next, on_line, n_in, n_out);
+    return settle(l, j != last);
+  };
+  for (std::size_t j = first + 1; j < m; ++j) {
+    if (!cut(j)) return r;
+  }
+  for (std::size_t j = 0; j < first; ++j) {
+    if (!cut(j)) return r;
   }
   if (collinear) r.flags |= bit(OverlapFlag::collinear);
 
@@ -257,8 +336,8 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   const Vec2 p0(cur->x[0], cur->y[0]);
   constexpr std::array<double, 3> weight{0.0, 1.0, 0.5};
   double a2 = 0;
-  Vec2 mom = Vec2::Zero(), mean = Vec2::Zero(), s = Vec2::Zero();
-  bool any_a = false, any_b = false;
+  Vec2 mom = Vec2::Zero(), s = Vec2::Zero();
+  unsigned owners = 0;  // bit k set: some edge has owner k
   // p (vertex k) and before (the owner of the edge ending at it) are carried over from step k − 1.
   Vec2 p = Vec2::Zero();
   unsigned char before = cur->on_a[static_cast<std::size_t>(k_n - 1)];
@@ -268,17 +347,16 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     const double c = cross(p, q);
     a2 += c;
     mom += c * (p + q);
-    mean += p;
     // S = Σ over a's edges of the edge vector (+ half of each shared edge) = Σ_k (w_{k−1} − w_k) p_k
     // with weights w = 0, 1, ½ for b, a, shared: the chains' Σ (P_out − P_in), antisymmetric even
     // when edges are shared (shared edges are half a's and half b's from either side).
     const unsigned char now = cur->on_a[ku];
-    any_a = any_a || now == owner_a;
-    any_b = any_b || now == owner_b;
+    owners |= 1U << now;
     if (now != before) {
       const double dw = weight[before] - weight[now];
       s += dw * p;
-      if (r.n_crossings < max_crossings) r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, (dw > 0) != swapped};
+      // at most one crossing per vertex, and the ring has at most ring_cap = max_crossings vertices
+      r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, (dw > 0) != swapped};
     }
     if constexpr (WithRegion) region->push_back(p + p0 + o);
     p = q;
@@ -288,6 +366,8 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   r.line = swapped ? Vec2(-s) : s;
   r.length = s.norm();
   if (!(0.5 * a2 > tol * size)) {
+    Vec2 mean = Vec2::Zero();
+    for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) mean += Vec2(cur->x[k], cur->y[k]) - p0;
     r.centroid = mean / static_cast<double>(k_n) + p0 + o;
     r.flags |= bit(OverlapFlag::touching);
     return r;
@@ -295,8 +375,8 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   r.area = 0.5 * a2;
   r.centroid = mom / (3 * a2) + p0 + o;
   if (r.area <= sliver_area * size * size) r.flags |= bit(OverlapFlag::sliver);
-  if (!any_b) r.flags |= bit(swapped ? OverlapFlag::b_in_a : OverlapFlag::a_in_b);
-  if (!any_a) r.flags |= bit(swapped ? OverlapFlag::a_in_b : OverlapFlag::b_in_a);
+  if ((owners & 1U << owner_b) == 0) r.flags |= bit(swapped ? OverlapFlag::b_in_a : OverlapFlag::a_in_b);
+  if ((owners & 1U << owner_a) == 0) r.flags |= bit(swapped ? OverlapFlag::a_in_b : OverlapFlag::b_in_a);
   if (r.length > vanishing_line_length * size) {
     r.normal = Vec2(r.line.y(), -r.line.x()) / r.length;
   } else {
