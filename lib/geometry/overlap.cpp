@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gouge::geometry {
 namespace {
@@ -29,14 +30,6 @@ struct Ring {
   int n = 0;
   Vec2 centre, half;  // the bounding box: centre and half the extent
 
-  void bound() noexcept {
-    Vec2 lo(x[0], y[0]), hi = lo;
-    for (std::size_t k = 1; k < static_cast<std::size_t>(n); ++k) {
-      lo = lo.cwiseMin(Vec2(x[k], y[k]));
-      hi = hi.cwiseMax(Vec2(x[k], y[k]));
-    }
-    set_box(lo, hi);
-  }
   void set_box(const Vec2& lo, const Vec2& hi) noexcept {
     centre = 0.5 * (lo + hi);
     half = 0.5 * (hi - lo);
@@ -138,10 +131,17 @@ bool mark_shared(Ring& r, const Side& sd, double tol) noexcept {
 template <class Source>
 void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in, int& n_out) noexcept {
   std::size_t w = 0;
+  // the output and its bounding box (for the skip test of the next edge)
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double lo_x = inf, lo_y = inf, hi_x = -inf, hi_y = -inf;
   const auto emit = [&](double x, double y, unsigned char on_a) {
     out.x[w] = x;
     out.y[w] = y;
     out.on_a[w++] = on_a;
+    lo_x = std::min(lo_x, x);
+    lo_y = std::min(lo_y, y);
+    hi_x = std::max(hi_x, x);
+    hi_y = std::max(hi_y, y);
   };
   const double tol = l.tol, ex = l.e.x(), ey = l.e.y(), sx = l.s.x(), sy = l.s.y();
   const auto distance = [&](double x, double y) { return ex * (y - sy) - ey * (x - sx); };
@@ -185,6 +185,7 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
   out.x[w] = out.x[0];
   out.y[w] = out.y[0];
   out.on_a[w] = out.on_a[0];
+  out.set_box(Vec2(lo_x, lo_y), Vec2(hi_x, hi_y));
   n_in = inside;
   n_out = outside;
 }
@@ -271,7 +272,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   bool on_line = false;
   // After clipping *cur by l into *next: false when the result is final (apart, touching or bad
   // input), else the ring to go on with is *cur.
-  const auto settle = [&](const Line& l, bool need_box) {
+  const auto settle = [&](const Line& l) {
     if (n_out == 0) {  // nothing cut: next is cur with the edges on the line marked as shared
       collinear = collinear || (on_line && n_in < next->n);
       next->centre = cur->centre;
@@ -297,7 +298,6 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
       r.flags = bit(OverlapFlag::bad_input);
       return false;
     }
-    if (need_box) next->bound();  // the box is only needed for a next edge
     std::swap(cur, next);
     return true;
   };
@@ -312,15 +312,14 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     r0.n = static_cast<int>(n);
   }
   r0.set_box(ba.lo - o, ba.hi - o);
-  if (!settle(lines[first], true)) return r;
+  if (!settle(lines[first])) return r;
   // the other edges in turn, from the one after the facing edge round to the one before it
-  const std::size_t last = first == 0 ? m - 1 : first - 1;
   const auto cut = [&](std::size_t j) {
     const Line& l = lines[j];
     if (box_inside(l, *cur)) return true;
     on_line = false;
     clip(*cur, l, *next, on_line, n_in, n_out);
-    return settle(l, j != last);
+    return settle(l);
   };
   for (std::size_t j = first + 1; j < m; ++j) {
     if (!cut(j)) return r;
