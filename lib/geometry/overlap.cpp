@@ -245,10 +245,9 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   double best = u.dot(lines[0].s);
   for (std::size_t j = 1; j < m; ++j) {
     const double d = u.dot(lines[j].s);
-    if (d > best) {
-      best = d;
-      first = j;
-    }
+    const bool better = d > best;  // selects rather than branches: which vertex wins is random
+    first = better ? j : first;
+    best = better ? d : best;
   }
   {
     const Line& l1 = lines[first];
