@@ -523,21 +523,27 @@ class Simulation {
     n_contacts_ = n_sliding_ = n_bulk_bulk_ = 0;
     const auto pairs = list_.pairs();
     const double dt = params_.dt;
+    const double* const xs = integ_.positions().data();
+    const double* const ys = xs + n_;
+    const geometry::Box* const box = box_.data();
+    const double width = width_, half_width = 0.5 * width_;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const std::uint32_t i = pairs[p].i, j = pairs[p].j;
       Record& rec = records_[p];
-      const double xi = integ_.position(i), yi = integ_.position(n_ + i);
-      const double dx = integ_.position(j) - xi;
-      // j's image next to i is at x_j − shift
-      const double shift = std::abs(dx) > 0.5 * width_ ? width_ * std::round(dx / width_) : 0.0;
-      const geometry::Box& bi = box_[i];
-      const geometry::Box& bj = box_[j];
-      if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift || bj.lo.y() > bi.hi.y() ||
-          bi.lo.y() > bj.hi.y()) {
+      const geometry::Box& bi = box[i];
+      const geometry::Box& bj = box[j];
+      // boxes apart in y (no image needed), then in x with j's image next to i
+      if (bj.lo.y() > bi.hi.y() || bi.lo.y() > bj.hi.y()) {
         if (rec.active != 0) rec = Record{};
         continue;
       }
-      const Vec2 pos_i(xi, yi), pos_j(integ_.position(j) - shift, integ_.position(n_ + j));
+      const double dx = xs[j] - xs[i];  // j's image next to i is at x_j − shift
+      const double shift = std::abs(dx) > half_width ? width * std::round(dx / width) : 0.0;
+      if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift) {
+        if (rec.active != 0) rec = Record{};
+        continue;
+      }
+      const Vec2 pos_i(xs[i], ys[i]), pos_j(xs[j] - shift, ys[j]);
       // a pair that was apart last step is usually still separated along a cheap axis
       if (rec.active == 0 && apart(rec, pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift)) continue;
       std::span<const Vec2> wj = world_[j].vertices();
