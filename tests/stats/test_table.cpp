@@ -2,6 +2,8 @@
 #include <gouge/stats/random.hpp>
 #include <gouge/stats/table.hpp>
 
+#include "support/run_program.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -13,8 +15,9 @@ namespace {
 namespace fs = std::filesystem;
 using gouge::stats::InputError;
 
+// in this process's own scratch folder, so that concurrent runs of the suite do not collide
 fs::path write_temp(const std::string& name, const std::string& text) {
-  const fs::path path = fs::temp_directory_path() / ("gouge_table_" + name);
+  const fs::path path = gouge::testing::scratch_dir("table") / name;
   std::ofstream(path) << text;
   return path;
 }
