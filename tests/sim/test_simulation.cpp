@@ -336,6 +336,39 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   CHECK_THROWS_WITH(d.serialize(r2), Catch::Contains("does not fit"));
 }
 
+TEST_CASE("the separations kept between steps change nothing: forgetting them every step gives the same run",
+          "[sim][shear]") {
+  // A restore forgets the per-pair separations and vertex motions by which step() skips the
+  // separating-axis test of pairs still far apart; b is restored from itself after every step, so
+  // it always tests. A wrongly skipped pair would miss a contact and change the trajectory.
+  const Sample s = gouge::sample::generate({});
+  gouge::SimulationParameters p;
+  p.shear_rate = 1e-3;
+  using Sim = gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>;
+  Sim a(s, p), b(s, p);
+  const auto record_bits = [](const Sim& sim) {
+    std::vector<double> v;
+    for (const auto& r : sim.records())
+      v.insert(v.end(), {r.history.xi, r.fn, r.ft, r.xi, r.delta, r.length, r.energy, r.px, r.py, r.nx, r.ny, r.sx,
+                         r.sy, static_cast<double>(r.active), static_cast<double>(r.sliding)});
+    std::vector<std::uint64_t> bits(v.size());
+    std::memcpy(bits.data(), v.data(), v.size() * sizeof(double));
+    return bits;
+  };
+  bool same = true;
+  for (int k = 0; k < 600 && same; ++k) {
+    a.step();
+    b.step();
+    gouge::MemoryWriter w;
+    b.serialize(w);
+    gouge::MemoryReader r(w.bytes());
+    b.serialize(r);
+    same = trajectory_hash(a) == trajectory_hash(b) && record_bits(a) == record_bits(b);
+  }
+  CHECK(same);
+  CHECK(a.observe().stored_energy == b.observe().stored_energy);
+}
+
 TEST_CASE("K0: profile and affine estimates on prescribed velocity fields", "[sim][k0]") {
   gouge::sample::SampleOptions so;
   so.nx = 8;

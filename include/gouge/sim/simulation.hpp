@@ -6,8 +6,10 @@
 ///   1. the integrator predicts all degrees of freedom; the wall layers are put on their lines;
 ///   2. the Verlet list is rebuilt if some particle moved more than skin/2 (histories carried over);
 ///   3. world-frame vertices and boxes are computed once per particle;
-///   4. every listed pair is tested (box, then overlap()); the law gives the force and the new
-///      history of each contact; forces, torques and wall loads are accumulated;
+///   4. every listed pair is tested (box; for a pair apart in the last step, the separating axis
+///      found then, skipped while the pair was apart along it by more than its vertices have moved
+///      since; then overlap()); the law gives the force and the new history of each contact;
+///      forces, torques and wall loads are accumulated;
 ///   5. a non-finite value or a containment stops the step with a SimulationError;
 ///   6. the integrator corrects with the accelerations; the walls are put on their lines again.
 /// Nothing in the loop allocates (after the first steps) or calls a virtual function.
@@ -346,6 +348,7 @@ class Simulation {
         profile_sum_.size() != profile_count_.size() || profile_sum_.size() != bins_)
       throw std::runtime_error("checkpoint does not fit this simulation (" + std::to_string(n_checked_) +
                                " particles stored, " + std::to_string(n_) + " here)");
+    forget_separations();
     update_world();
   }
 
@@ -492,6 +495,13 @@ class Simulation {
     list_.build(neighbor_input());
     carry_over<Record>(pairs_before_, records_, list_.pairs(), records_next_, Record{});
     std::swap(records_, records_next_);
+    separation_.assign(list_.pairs().size(), Separation{});
+  }
+
+  /// Forgets the vertex motion and the separations kept between steps (after a restore).
+  void forget_separations() {
+    separation_.assign(list_.pairs().size(), Separation{});
+    last_q_.clear();
   }
 
   // world_[k] has body_[k]'s vertex count (set-up copies body_), so only the vertices are written.
@@ -514,6 +524,17 @@ class Simulation {
       }
       box_[k] = {lo, hi};
     }
+    // how far any vertex of each particle can have moved since the last call: |Δx| + |Δy| + r|Δθ|
+    // (a chord is shorter than its arc); unknown (infinite) on the first call and after a restore
+    const std::size_t dofs = 3 * n_;
+    if (last_q_.size() == dofs) {
+      for (std::size_t k = 0; k < n_; ++k)
+        motion_[k] = std::abs(q[k] - last_q_[k]) + std::abs(q[n_ + k] - last_q_[n_ + k]) +
+                     radius_[k] * std::abs(q[2 * n_ + k] - last_q_[2 * n_ + k]);
+    } else {
+      motion_.assign(n_, std::numeric_limits<double>::infinity());
+    }
+    last_q_.assign(q, q + dofs);
   }
 
   void compute_forces() {
@@ -526,6 +547,8 @@ class Simulation {
     const double* const xs = integ_.positions().data();
     const double* const ys = xs + n_;
     const geometry::Box* const box = box_.data();
+    const double* const motion = motion_.data();
+    Separation* const separation = separation_.data();
     const double width = width_, half_width = 0.5 * width_;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const std::uint32_t i = pairs[p].i, j = pairs[p].j;
@@ -535,17 +558,37 @@ class Simulation {
       // boxes apart in y (no image needed), then in x with j's image next to i
       if (bj.lo.y() > bi.hi.y() || bi.lo.y() > bj.hi.y()) {
         if (rec.active != 0) rec = Record{};
+        separation[p].distance = 0;
         continue;
       }
       const double dx = xs[j] - xs[i];  // j's image next to i is at x_j − shift
       const double shift = std::abs(dx) > half_width ? width * std::round(dx / width) : 0.0;
       if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift) {
         if (rec.active != 0) rec = Record{};
+        separation[p].distance = 0;
         continue;
       }
       const Vec2 pos_i(xs[i], ys[i]), pos_j(xs[j] - shift, ys[j]);
       // a pair that was apart last step is usually still separated along a cheap axis
-      if (rec.active == 0 && apart(rec, pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift)) continue;
+      if (rec.active == 0) {
+        // Still separated along rec's axis if it was by more than both particles' vertices have
+        // moved since; the margins (relative to the coordinates' size) exceed the round-off of
+        // the projections by a factor of 1000, so that apart() would return true unchanged.
+        Separation& sep = separation[p];
+        const double scale = std::abs(pos_i.x()) + std::abs(pos_i.y()) + std::abs(pos_j.x()) +
+                             std::abs(pos_j.y()) + std::abs(shift) + radius_[i] + radius_[j];
+        const double left = sep.distance - (motion[i] + motion[j]) - 1e-14 * scale;
+        if (sep.shift == shift && left > 1e-12 * scale) {
+          sep.distance = left;
+          continue;
+        }
+        double gap = 0;
+        if (apart(rec, pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift, gap)) {
+          sep = {gap / std::sqrt(rec.sx * rec.sx + rec.sy * rec.sy), shift};
+          continue;
+        }
+        sep.distance = 0;
+      }
       std::span<const Vec2> wj = world_[j].vertices();
       if (shift != 0.0) {
         image_.clear();
@@ -625,36 +668,40 @@ class Simulation {
     if (!std::isfinite(check)) report_non_finite();
   }
 
-  /// True when the projections of a and of b (shifted by −shift in x) on u do not overlap.
+  /// True when the projections of a and of b (shifted by −shift in x) on u do not overlap;
+  /// gap is then the distance between them in units of |u|.
   [[nodiscard]] static bool separated_along(const Vec2& u, std::span<const Vec2> a, std::span<const Vec2> b,
-                                            double shift) noexcept {
+                                            double shift, double& gap) noexcept {
     double a_max = -std::numeric_limits<double>::infinity(), b_min = std::numeric_limits<double>::infinity();
     for (const Vec2& v : a) a_max = std::max(a_max, u.dot(v));
     for (const Vec2& v : b) b_min = std::min(b_min, u.dot(v));
-    return a_max < b_min - u.x() * shift;
+    const double b_low = b_min - u.x() * shift;
+    gap = b_low - a_max;
+    return a_max < b_low;
   }
 
   /// For a pair not in contact in the last step: true when an axis separates a from b's image
   /// (b shifted by −shift in x): the axis that worked last time, the centre line, or an edge
-  /// normal of either polygon. The axis found is kept in rec for the next step.
+  /// normal of either polygon. The axis found is kept in rec for the next step, and gap is the
+  /// separation along it in units of its length.
   [[nodiscard]] static bool apart(Record& rec, const Vec2& centre_line, std::span<const Vec2> a,
-                                  std::span<const Vec2> b, double shift) noexcept {
-    if ((rec.sx != 0.0 || rec.sy != 0.0) && separated_along({rec.sx, rec.sy}, a, b, shift)) return true;
+                                  std::span<const Vec2> b, double shift, double& gap) noexcept {
+    if ((rec.sx != 0.0 || rec.sy != 0.0) && separated_along({rec.sx, rec.sy}, a, b, shift, gap)) return true;
     const auto found = [&](const Vec2& u) {
       rec.sx = u.x();
       rec.sy = u.y();
       return true;
     };
-    if (separated_along(centre_line, a, b, shift)) return found(centre_line);
+    if (separated_along(centre_line, a, b, shift, gap)) return found(centre_line);
     for (std::size_t k = 0; k < a.size(); ++k) {  // outward normals of a's edges
       const Vec2 e = a[k + 1 == a.size() ? 0 : k + 1] - a[k];
       const Vec2 u(e.y(), -e.x());
-      if (separated_along(u, a, b, shift)) return found(u);
+      if (separated_along(u, a, b, shift, gap)) return found(u);
     }
     for (std::size_t k = 0; k < b.size(); ++k) {  // inward normals of b's edges
       const Vec2 e = b[k + 1 == b.size() ? 0 : k + 1] - b[k];
       const Vec2 u(-e.y(), e.x());
-      if (separated_along(u, a, b, shift)) return found(u);
+      if (separated_along(u, a, b, shift, gap)) return found(u);
     }
     return false;
   }
@@ -716,6 +763,14 @@ class Simulation {
   WallVelocities walls_;
   std::vector<double> force_, acc_;
   std::vector<Record> records_, records_next_;
+  /// Per pair, kept between steps but not checkpointed (a restore forgets it): how far apart the
+  /// pair was along rec's separating axis (m), less the vertex motion since; 0: unknown.
+  struct Separation {
+    double distance = 0;  ///< lower bound of the separation (m)
+    double shift = 0;     ///< the image shift it was measured with
+  };
+  std::vector<Separation> separation_;
+  std::vector<double> motion_, last_q_;  // per particle vertex motion bound; positions at the last update_world
   std::vector<NeighborPair> pairs_before_;
   std::uint64_t step_ = 0;
   std::vector<double> wall_force_;  // bottom fx, fy, top fx, fy: forces of the bulk on the walls
