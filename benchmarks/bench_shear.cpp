@@ -58,8 +58,20 @@ void BM_Shear(benchmark::State& state) {
   }
 }
 
+/// One step behind a call that is never inlined, so that callgrind counts exactly the timed steps
+/// (the transient runs elsewhere): instructions per step = Ir / calls of shear_step_once.
+[[gnu::noinline]] void shear_step_once(gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>& sim) { sim.step(); }
+
+/// The Gear5 step of BM_Shear for instruction counts (docs/performance.md, "Dynamics"):
+///   valgrind --tool=callgrind --toggle-collect='*shear_step_once*' bench_shear --benchmark_filter=BM_ShearStep
+void BM_ShearStep(benchmark::State& state) {
+  auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)));
+  for (auto _ : state) shear_step_once(sim);
+}
+
 }  // namespace
 
 // Args: {lattice size, phase timing}
 BENCHMARK(BM_Shear<gouge::Gear5>)->Args({16, 0})->Args({32, 0})->Args({16, 1})->Args({32, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Shear<gouge::VelocityVerlet>)->Args({16, 0})->Args({32, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShearStep)->Arg(16)->Unit(benchmark::kMicrosecond);
