@@ -99,6 +99,16 @@ bool VerletList::needs_rebuild(const NeighborInput& in) const noexcept {
   const std::size_t n = in.x.size();
   if (builds_ == 0 || x_ref_.size() != n) return true;
   const double limit = 0.5 * skin_;
+  // Usually no particle is near the limit: |Δx| + |Δy| ≥ |Δr| (also after the round-off of the
+  // exact test below, with the margin) decides that without a square root.
+  bool near = false;
+  const double bound = limit * (1.0 - 1e-12);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double d = std::abs(in.x[k] - x_ref_[k]) + std::abs(in.y[k] - y_ref_[k]) +
+                     in.radius[k] * std::abs(in.theta[k] - theta_ref_[k]);
+    near = near || !(d <= bound);
+  }
+  if (!near) return false;
   for (std::size_t k = 0; k < n; ++k) {
     const double dx = in.x[k] - x_ref_[k], dy = in.y[k] - y_ref_[k];
     const double d = std::sqrt(dx * dx + dy * dy) + in.radius[k] * std::abs(in.theta[k] - theta_ref_[k]);
