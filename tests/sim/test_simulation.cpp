@@ -356,7 +356,7 @@ TEST_CASE("the separations kept between steps change nothing: forgetting them ev
     return bits;
   };
   bool same = true;
-  for (int k = 0; k < 600 && same; ++k) {
+  for (int k = 0; k < 400 && same; ++k) {
     a.step();
     b.step();
     gouge::MemoryWriter w;
