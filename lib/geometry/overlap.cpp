@@ -14,10 +14,10 @@ constexpr int ring_cap = max_overlap_vertices;
 constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::uint32_t>(f); }
 
 // The polygon being clipped, in coordinates relative to a local origin, stored as separate x and y
-// arrays so that the distance loops vectorise. on_a[k] tells on whose boundary the edge from
-// vertex k to vertex k + 1 lies: a's (1), an edge line of b (0), or both (shared: an edge of a on
-// an edge line of b, the two interiors on the same side). A vertex where the owner changes from a
-// to b is a P_out, from b to a a P_in. lo, hi: the bounding box of the vertices.
+// arrays. on_a[k] tells on whose boundary the edge from vertex k to vertex k + 1 lies: a's (1), an
+// edge line of b (0), or both (shared: an edge of a on an edge line of b, the two interiors on the
+// same side). A vertex where the owner changes from a to b is a P_out, from b to a a P_in. centre,
+// half: the bounding box of the vertices (or a box that holds them), for the skip test.
 constexpr unsigned char owner_b = 0, owner_a = 1, owner_both = 2;
 
 // Room for one clip of a full ring (a clip at most doubles the count) and a copy of vertex 0 after
@@ -92,7 +92,7 @@ bool box_inside(const Line& l, const Ring& r) noexcept {
 }
 
 // The ring's distances from a line (with d[n] = d[0]) and how many vertices are inside (d > tol)
-// and outside.
+// and outside: for the rare ring that a line leaves outside or touching.
 struct Side {
   std::array<double, 2 * ring_cap + 1> d;
   int in, out;
