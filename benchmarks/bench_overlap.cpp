@@ -53,6 +53,19 @@ void bm_overlap(benchmark::State& state, bool face) {
   }
 }
 
+// overlap() given the two bounding boxes, as the simulation's contact loop calls it (it keeps a
+// box per particle): the same result without the two passes that find the boxes.
+void bm_overlap_boxes(benchmark::State& state, bool face) {
+  const auto pairs = make_pairs(static_cast<int>(state.range(0)), face);
+  std::vector<std::array<gouge::geometry::Box, 2>> boxes;
+  for (const Pair& p : pairs) boxes.push_back({gouge::geometry::bounding_box(p.a), gouge::geometry::bounding_box(p.b)});
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 1023U;
+    benchmark::DoNotOptimize(gouge::geometry::overlap(pairs[i].a, boxes[i][0], pairs[i].b, boxes[i][1]));
+  }
+}
+
 // For scale, the reference the issue quotes: a plain Sutherland-Hodgman clip of a by every edge of b
 // on stack buffers of raw doubles, area and centroid only (no tolerances, crossings, contact line
 // or flags), kept out of line like overlap().
@@ -161,6 +174,8 @@ void bm_boost_crossings(benchmark::State& state, bool face) {
 
 BENCHMARK_CAPTURE(bm_overlap, face, true)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_overlap, random, false)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_overlap_boxes, face, true)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_overlap_boxes, random, false)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_plain_clip, face, true)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_plain_clip, random, false)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_boost_area, face, true)->Arg(4)->Arg(6)->Arg(8);

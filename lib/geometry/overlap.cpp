@@ -202,8 +202,10 @@ bool precedes(std::span<const Vec2> p, std::span<const Vec2> q) noexcept {
   return p.size() < q.size();
 }
 
+// given_a, given_b: the caller's bounding boxes of a_in and b_in, or null to find them here.
 template <bool WithRegion>
-Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapRegion* region) noexcept {
+Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapRegion* region,
+                const Box* given_a = nullptr, const Box* given_b = nullptr) noexcept {
   Overlap r;
   // a is clipped by b, in the pair's canonical order; when the arguments came the other way round
   // (swapped), the result is turned to the caller's a and b at the end
@@ -216,7 +218,14 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     return r;
   }
   Box ba, bb;
-  const double sum = box_and_sum(a, ba) + box_and_sum(b, bb);
+  double sum;  // finite unless some coordinate is (of the given boxes only, when they are given)
+  if (given_a != nullptr) {
+    ba = swapped ? *given_b : *given_a;
+    bb = swapped ? *given_a : *given_b;
+    sum = (ba.lo + ba.hi + bb.lo + bb.hi).sum();
+  } else {
+    sum = box_and_sum(a, ba) + box_and_sum(b, bb);
+  }
   const double size = std::max(ba.extent(), bb.extent());
   if (!std::isfinite(sum) || !(size >= 1e-150 && size <= 1e150)) {
     r.flags = bit(OverlapFlag::bad_input);
@@ -391,6 +400,10 @@ Overlap overlap(std::span<const Vec2> a, std::span<const Vec2> b) noexcept {
 
 Overlap overlap(std::span<const Vec2> a, std::span<const Vec2> b, OverlapRegion& region) noexcept {
   return compute<true>(a, b, &region);
+}
+
+Overlap overlap(std::span<const Vec2> a, const Box& box_a, std::span<const Vec2> b, const Box& box_b) noexcept {
+  return compute<false>(a, b, nullptr, &box_a, &box_b);
 }
 
 }  // namespace gouge::geometry

@@ -449,3 +449,48 @@ TEST_CASE("argument order: overlap(b, a) is overlap(a, b) seen from b, bit for b
     check_swapped(a, b);
   }
 }
+
+// overlap(a, box_a, b, box_b) with the exact bounding boxes is overlap(a, b) bit for bit, for
+// contacts, apart pairs, shared edges, a periodic-image-like shift of both polygon and box, and
+// it still refuses a non-finite box.
+namespace {
+void check_same(const Polygon& a, const Polygon& b) {
+  const Overlap plain = geo::overlap(a, b), boxed = geo::overlap(a, geo::bounding_box(a), b, geo::bounding_box(b));
+  CHECK(plain.area == boxed.area);
+  CHECK(plain.centroid == boxed.centroid);
+  CHECK(plain.line == boxed.line);
+  CHECK(plain.normal == boxed.normal);
+  CHECK(plain.length == boxed.length);
+  CHECK(plain.flags == boxed.flags);
+  REQUIRE(plain.n_crossings == boxed.n_crossings);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(plain.n_crossings); ++k) {
+    CHECK(plain.crossings[k].point == boxed.crossings[k].point);
+    CHECK(plain.crossings[k].exit == boxed.crossings[k].exit);
+  }
+}
+}  // namespace
+
+TEST_CASE("overlap with the caller's boxes: the same result bit for bit", "[geometry][overlap]") {
+  std::mt19937_64 rng(78);
+  for (int t = 0; t < 3000; ++t) {
+    const int n = gt::uniform_int(rng, 3, 12), m = gt::uniform_int(rng, 3, 12);
+    const Polygon a = gt::random_convex(rng, n, gt::uniform(rng, 0.4, 1.0));
+    Polygon b = t % 3 == 0 ? gt::face_contact(a, gt::uniform_int(rng, 0, n - 1), gt::random_convex(rng, m), gt::uniform_int(rng, 0, m - 1),
+                                              gt::uniform(rng, 0.0, 0.3), gt::uniform(rng, -0.4, 0.4))
+                           : gt::moved(gt::random_convex(rng, m), 0, Vec2(gt::uniform(rng, -2.2, 2.2), gt::uniform(rng, -2.2, 2.2)));
+    check_same(a, b);
+    check_same(b, a);
+    // far from the origin, as a periodic image is: vertices and boxes shifted alike
+    const Vec2 far(1e3 * gt::uniform(rng, -1, 1), 0);
+    check_same(gt::moved(a, 0, far), gt::moved(b, 0, far));
+  }
+  check_same(rectangle(0, 0, 1, 1), rectangle(1, 0, 2, 1));      // a shared edge: touching
+  check_same(rectangle(0, 0, 1, 1), rectangle(0.5, 0, 1.5, 1));  // collinear edges with overlap
+  check_same(rectangle(0, 0, 1, 1), rectangle(0.2, 0.2, 0.8, 0.8));  // containment
+  const Polygon sq = rectangle(0, 0, 1, 1);
+  geo::Box bad = geo::bounding_box(sq);
+  bad.hi.x() = std::numeric_limits<double>::infinity();
+  CHECK(geo::overlap(sq, bad, sq, geo::bounding_box(sq)).has(OverlapFlag::bad_input));
+  bad.hi.x() = std::nan("");
+  CHECK(geo::overlap(sq, geo::bounding_box(sq), sq, bad).has(OverlapFlag::bad_input));
+}

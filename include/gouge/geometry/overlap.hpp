@@ -19,6 +19,7 @@
 ///
 /// The kernel allocates nothing, calls nothing virtual and never returns NaN for finite input.
 
+#include <gouge/geometry/box.hpp>
 #include <gouge/geometry/polygon.hpp>
 #include <gouge/geometry/vec.hpp>
 
@@ -122,5 +123,14 @@ struct Overlap {
 /// touching pair, the degenerate polygon of the common points).
 [[nodiscard]] Overlap overlap(std::span<const Vec2> a, std::span<const Vec2> b,
                               OverlapRegion& region) noexcept;
+
+/// The same for a caller that has the two bounding boxes already (the contact loop of a
+/// simulation keeps one per particle): box_a and box_b must be the bounding boxes of a and b as
+/// bounding_box() gives them (a box shifted with its polygon is one too), and the coordinates must
+/// be finite, which this overload does not check vertex by vertex (a non-finite box still gives
+/// bad_input). The result is then bit for bit that of overlap(a, b), without the two passes that
+/// find the boxes.
+[[nodiscard]] Overlap overlap(std::span<const Vec2> a, const Box& box_a, std::span<const Vec2> b,
+                              const Box& box_b) noexcept;
 
 }  // namespace gouge::geometry
