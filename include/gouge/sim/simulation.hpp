@@ -348,7 +348,7 @@ class Simulation {
         profile_sum_.size() != profile_count_.size() || profile_sum_.size() != bins_)
       throw std::runtime_error("checkpoint does not fit this simulation (" + std::to_string(n_checked_) +
                                " particles stored, " + std::to_string(n_) + " here)");
-    forget_separations();
+    reset_pair_cache();
     update_world();
   }
 
@@ -495,12 +495,19 @@ class Simulation {
     list_.build(neighbor_input());
     carry_over<Record>(pairs_before_, records_, list_.pairs(), records_next_, Record{});
     std::swap(records_, records_next_);
-    separation_.assign(list_.pairs().size(), Separation{});
+    reset_pair_cache();
   }
 
-  /// Forgets the vertex motion and the separations kept between steps (after a restore).
-  void forget_separations() {
-    separation_.assign(list_.pairs().size(), Separation{});
+  /// Sets up the per-pair cache for the current pair list (effective masses; separations unknown)
+  /// and forgets the vertex motion: after a rebuild and after a restore.
+  void reset_pair_cache() {
+    const auto pairs = list_.pairs();
+    pair_cache_.resize(pairs.size());
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const std::uint32_t i = pairs[p].i, j = pairs[p].j;
+      const double inv_sum = inv_mass_[i] + inv_mass_[j];
+      pair_cache_[p] = {0.0, 0.0, inv_sum > 0 ? 1.0 / inv_sum : mass_[i] * mass_[j] / (mass_[i] + mass_[j])};
+    }
     last_q_.clear();
   }
 
@@ -548,7 +555,7 @@ class Simulation {
     const double* const ys = xs + n_;
     const geometry::Box* const box = box_.data();
     const double* const motion = motion_.data();
-    Separation* const separation = separation_.data();
+    PairCache* const cache = pair_cache_.data();
     const double width = width_, half_width = 0.5 * width_;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const std::uint32_t i = pairs[p].i, j = pairs[p].j;
@@ -558,14 +565,14 @@ class Simulation {
       // boxes apart in y (no image needed), then in x with j's image next to i
       if (bj.lo.y() > bi.hi.y() || bi.lo.y() > bj.hi.y()) {
         if (rec.active != 0) rec = Record{};
-        separation[p].distance = 0;
+        cache[p].distance = 0;
         continue;
       }
       const double dx = xs[j] - xs[i];  // j's image next to i is at x_j − shift
       const double shift = std::abs(dx) > half_width ? width * std::round(dx / width) : 0.0;
       if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift) {
         if (rec.active != 0) rec = Record{};
-        separation[p].distance = 0;
+        cache[p].distance = 0;
         continue;
       }
       const Vec2 pos_i(xs[i], ys[i]), pos_j(xs[j] - shift, ys[j]);
@@ -574,7 +581,7 @@ class Simulation {
         // Still separated along rec's axis if it was by more than both particles' vertices have
         // moved since; the margins (relative to the coordinates' size) exceed the round-off of
         // the projections by a factor of 1000, so that apart() would return true unchanged.
-        Separation& sep = separation[p];
+        PairCache& sep = cache[p];
         const double scale = std::abs(pos_i.x()) + std::abs(pos_i.y()) + std::abs(pos_j.x()) +
                              std::abs(pos_j.y()) + std::abs(shift) + radius_[i] + radius_[j];
         const double left = sep.distance - (motion[i] + motion[j]) - 1e-14 * scale;
@@ -584,7 +591,8 @@ class Simulation {
         }
         double gap = 0;
         if (apart(rec, pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift, gap)) {
-          sep = {gap / std::sqrt(rec.sx * rec.sx + rec.sy * rec.sy), shift};
+          sep.distance = gap / std::sqrt(rec.sx * rec.sx + rec.sy * rec.sy);
+          sep.shift = shift;
           continue;
         }
         sep.distance = 0;
@@ -619,9 +627,7 @@ class Simulation {
       if (g.fallback) ++vanishing_lines_;
       const BodyMotion mi{pos_i, {integ_.velocity(i), integ_.velocity(n_ + i)}, integ_.velocity(2 * n_ + i)};
       const BodyMotion mj{pos_j, {integ_.velocity(j), integ_.velocity(n_ + j)}, integ_.velocity(2 * n_ + j)};
-      const double inv_sum = inv_mass_[i] + inv_mass_[j];
-      const double m_eff = inv_sum > 0 ? 1.0 / inv_sum : mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
-      const ContactInput in = contact_input(g, mi, mj, m_eff, dt);
+      const ContactInput in = contact_input(g, mi, mj, cache[p].m_eff, dt);
       const ContactResult<History> r = law_.evaluate(in, rec.history);
       const PairLoads l = pair_loads(r, g, pos_i, pos_j);
       force_[i] += l.force_i.x();
@@ -763,13 +769,15 @@ class Simulation {
   WallVelocities walls_;
   std::vector<double> force_, acc_;
   std::vector<Record> records_, records_next_;
-  /// Per pair, kept between steps but not checkpointed (a restore forgets it): how far apart the
-  /// pair was along rec's separating axis (m), less the vertex motion since; 0: unknown.
-  struct Separation {
-    double distance = 0;  ///< lower bound of the separation (m)
-    double shift = 0;     ///< the image shift it was measured with
+  /// Per pair, derived from the state and not checkpointed (a restore rebuilds it).
+  struct PairCache {
+    /// How far apart the pair was along rec's separating axis (m), less the vertex motion
+    /// since (a lower bound); 0: unknown.
+    double distance = 0;
+    double shift = 0;  ///< the image shift the distance was measured with
+    double m_eff = 0;  ///< effective mass m_i m_j/(m_i + m_j) (kg; a wall counts as infinitely heavy)
   };
-  std::vector<Separation> separation_;
+  std::vector<PairCache> pair_cache_;
   std::vector<double> motion_, last_q_;  // per particle vertex motion bound; positions at the last update_world
   std::vector<NeighborPair> pairs_before_;
   std::uint64_t step_ = 0;
