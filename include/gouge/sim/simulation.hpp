@@ -520,11 +520,14 @@ class Simulation {
       const Vec2 centre(q[k], q[n_ + k]), cs(c, s), sc(s, -c);
       const geometry::Polygon& b = body_[k];
       geometry::Polygon& w = world_[k];
-      Vec2 lo = centre, hi = centre;
-      for (int v = 0; v < b.size(); ++v) {
-        // (x + c bx − s by, y + s bx + c by) on both rows at once, rounded as written:
-        // the y row's (y + s bx) − (−c) by equals (y + s bx) + c by exactly
-        const Vec2 p = (centre + cs * b[v].x()) - sc * b[v].y();
+      // (x + c bx − s by, y + s bx + c by) on both rows at once, rounded as written: the y row's
+      // (y + s bx) − (−c) by equals (y + s bx) + c by exactly
+      const auto world = [&](int v) { return Vec2((centre + cs * b[v].x()) - sc * b[v].y()); };
+      // the box as geometry::bounding_box() makes it (overlap() is given it)
+      Vec2 lo = world(0), hi = lo;
+      w[0] = lo;
+      for (int v = 1; v < b.size(); ++v) {
+        const Vec2 p = world(v);
         w[v] = p;
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
@@ -598,12 +601,15 @@ class Simulation {
         sep.distance = 0;
       }
       std::span<const Vec2> wj = world_[j].vertices();
+      geometry::Box box_j = bj;
       if (shift != 0.0) {
         image_.clear();
         for (const Vec2& v : wj) image_.push_back({v.x() - shift, v.y()});
         wj = image_.vertices();
+        box_j.lo.x() -= shift;  // the image's box: subtraction is monotonic
+        box_j.hi.x() -= shift;
       }
-      const geometry::Overlap o = geometry::overlap(world_[i].vertices(), wj);
+      const geometry::Overlap o = geometry::overlap(world_[i].vertices(), bi, wj, box_j);
       if (o.empty()) {
         if (rec.active != 0) rec = Record{};
         continue;
