@@ -5,18 +5,24 @@ include(Catch)
 add_library(gouge_catch_main OBJECT main.cpp)
 target_link_libraries(gouge_catch_main PUBLIC Catch2::Catch2)
 
-# gouge_add_test(NAME SOURCES... LIBS...): a Catch2 test program whose cases CTest discovers.
-# Tests see the source and build trees as the string macros GOUGE_SOURCE_DIR and GOUGE_BINARY_DIR.
-# Shared test helpers are included as "support/<name>.hpp" (tests/support/).
+# gouge_add_test(NAME SOURCES... LIBS... [COST C]): a Catch2 test program whose cases CTest
+# discovers. Tests see the source and build trees as the string macros GOUGE_SOURCE_DIR and
+# GOUGE_BINARY_DIR. Shared test helpers are included as "support/<name>.hpp" (tests/support/).
+# COST (seconds, roughly) makes `ctest -j` start the program's cases first on a fresh build tree,
+# which has no timings of earlier runs yet, so that a slow case does not start last.
 function(gouge_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBS" ${ARGN})
+  set(cost)
+  if(ARG_COST)
+    set(cost COST ${ARG_COST})
+  endif()
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:gouge_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 gouge_warnings ${ARG_LIBS})
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE
     GOUGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GOUGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300 ${cost})
 endfunction()
 
 foreach(module IN ITEMS geometry sample contact neighbor integrate boundary sim io stats programs)
