@@ -91,37 +91,21 @@ bool box_inside(const Line& l, const Ring& r) noexcept {
          2 * l.tol;
 }
 
-// The ring's distances from a line (with d[n] = d[0]) and how many vertices are inside (d > tol)
-// and outside: for the rare ring that a line leaves outside or touching.
-struct Side {
-  std::array<double, 2 * ring_cap + 1> d;
-  int in, out;
-};
-
-void side(const Ring& r, const Line& l, Side& sd) noexcept {
-  int in = 0, out = 0;
+// For a ring that a line leaves outside or touching (nothing inside): the mean of its vertices on
+// the line (d ≥ −tol), or false when all are strictly outside (a separating axis).
+bool common_points(const Ring& r, const Line& l, Vec2& mean) noexcept {
+  Vec2 sum = Vec2::Zero();
+  int on = 0;
   for (std::size_t k = 0; k < static_cast<std::size_t>(r.n); ++k) {
     const double d = l.e.x() * (r.y[k] - l.s.y()) - l.e.y() * (r.x[k] - l.s.x());
-    sd.d[k] = d;
-    in += d > l.tol ? 1 : 0;
-    out += d < -l.tol ? 1 : 0;
-  }
-  sd.d[static_cast<std::size_t>(r.n)] = sd.d[0];
-  sd.in = in;
-  sd.out = out;
-}
-
-// Marks the ring's edges of a that lie on the line as shared; true if there is one.
-bool mark_shared(Ring& r, const Side& sd, double tol) noexcept {
-  bool any = false;
-  for (int k = 0; k < r.n; ++k) {
-    const auto ku = static_cast<std::size_t>(k), kn = static_cast<std::size_t>(k + 1 == r.n ? 0 : k + 1);
-    if (std::abs(sd.d[ku]) <= tol && std::abs(sd.d[kn]) <= tol) {
-      any = true;
-      if (r.on_a[ku] == owner_a) r.on_a[ku] = owner_both;
+    if (d >= -l.tol) {
+      sum += Vec2(r.x[k], r.y[k]);
+      ++on;
     }
   }
-  return any;
+  if (on == 0) return false;
+  mean = sum / on;
+  return true;
 }
 
 // Clips `in` by b's side of a line into `out` (at most 2·in.n vertices), computing the vertices'
@@ -278,30 +262,19 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   bool collinear = false;
   int n_in = 0, n_out = 0;
   bool on_line = false;
-  // After clipping *cur by l into *next: false when the result is final (apart, touching or bad
-  // input), else the ring to go on with is *cur.
+  // After clipping *cur by l into *next (on_line: an edge of the ring lies on l): false when the
+  // result is final (apart, touching or bad input), else the ring to go on with is *cur. When
+  // nothing was cut, *next is *cur with its edges on the line marked as shared.
   const auto settle = [&](const Line& l) {
-    if (n_out == 0) {  // nothing cut: next is cur with the edges on the line marked as shared
-      collinear = collinear || (on_line && n_in < next->n);
-      next->centre = cur->centre;
-      next->half = cur->half;
-      std::swap(cur, next);
-      return true;
-    }
-    if (n_in == 0) {
-      Side sd;
-      side(*cur, l, sd);
-      if (sd.out == cur->n) return false;  // all strictly outside: a separating axis
-      Vec2 c = Vec2::Zero();  // touching: report the common points' mean
-      for (std::size_t k = 0; k < static_cast<std::size_t>(cur->n); ++k) {
-        if (sd.d[k] >= -l.tol) c += Vec2(cur->x[k], cur->y[k]);
-      }
-      r.centroid = c / (cur->n - sd.out) + o;
+    collinear = collinear || on_line;
+    if (n_in == 0 && n_out > 0) {
+      Vec2 mean;
+      if (!common_points(*cur, l, mean)) return false;  // all strictly outside: a separating axis
+      r.centroid = mean + o;  // touching: report the common points' mean
       r.flags |= bit(OverlapFlag::touching);
-      if (mark_shared(*cur, sd, l.tol) || collinear) r.flags |= bit(OverlapFlag::collinear);
+      if (collinear) r.flags |= bit(OverlapFlag::collinear);
       return false;
     }
-    collinear = collinear || on_line;
     if (next->n > ring_cap) {  // more than convex input can make
       r.flags = bit(OverlapFlag::bad_input);
       return false;
@@ -310,16 +283,13 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     return true;
   };
   clip(PolygonSource{a, o}, lines[first], *next, on_line, n_in, n_out);
-  if (n_in == 0 && n_out > 0) {  // apart or touching: settle() looks at the ring a itself
-    for (std::size_t i = 0; i <= n; ++i) {
-      const std::size_t k = i < n ? i : 0;
-      r0.x[i] = a[k].x() - o.x();
-      r0.y[i] = a[k].y() - o.y();
-      r0.on_a[i] = owner_a;
+  if (n_in == 0 && n_out > 0) {  // apart or touching: settle() looks for a's common points
+    for (std::size_t i = 0; i < n; ++i) {
+      r0.x[i] = a[i].x() - o.x();
+      r0.y[i] = a[i].y() - o.y();
     }
     r0.n = static_cast<int>(n);
   }
-  r0.set_box(ba.lo - o, ba.hi - o);
   if (!settle(lines[first])) return r;
   // the other edges in turn, from the one after the facing edge round to the one before it
   const auto cut = [&](std::size_t j) {
