@@ -16,8 +16,8 @@ constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::ui
 // The polygon being clipped, in coordinates relative to a local origin, stored as separate x and y
 // arrays. on_a[k] tells on whose boundary the edge from vertex k to vertex k + 1 lies: a's (1), an
 // edge line of b (0), or both (shared: an edge of a on an edge line of b, the two interiors on the
-// same side). A vertex where the owner changes from a to b is a P_out, from b to a a P_in. centre,
-// half: the bounding box of the vertices (or a box that holds them), for the skip test.
+// same side). A vertex where the owner changes from a to b is a P_out, from b to a a P_in. lo, hi:
+// the bounding box of the vertices, for the skip test.
 constexpr unsigned char owner_b = 0, owner_a = 1, owner_both = 2;
 
 // Room for one clip of a full ring (a clip at most doubles the count) and a copy of vertex 0 after
@@ -28,12 +28,7 @@ struct Ring {
   std::array<double, 2 * ring_cap + 1> x, y;
   std::array<unsigned char, 2 * ring_cap + 1> on_a;
   int n = 0;
-  Vec2 centre, half;  // the bounding box: centre and half the extent
-
-  void set_box(const Vec2& lo, const Vec2& hi) noexcept {
-    centre = 0.5 * (lo + hi);
-    half = 0.5 * (hi - lo);
-  }
+  Vec2 lo, hi;  // the bounding box
   // the interface clip() reads its input through (shared with PolygonSource)
   [[nodiscard]] int size() const noexcept { return n; }
   [[nodiscard]] double px(std::size_t k) const noexcept { return x[k]; }
@@ -84,11 +79,10 @@ inline double box_and_sum(std::span<const Vec2> p, Box& box) noexcept {
 // True when the ring's bounding box lies on b's side of the line by more than the tolerance:
 // then every vertex is inside (d > tol), and the line cuts nothing.
 bool box_inside(const Line& l, const Ring& r) noexcept {
-  // the distance of the box centre less the box's reach towards the line, without branches; twice
-  // the tolerance, as this rounds differently from the distances of the vertices
-  const Vec2 c = r.centre - l.s;
-  return l.e.x() * c.y() - l.e.y() * c.x() - (std::abs(l.e.x()) * r.half.y() + std::abs(l.e.y()) * r.half.x()) >
-         2 * l.tol;
+  // the distance of the box's corner nearest the line (the one that minimises d), without
+  // branches; twice the tolerance, as this rounds differently from the distances of the vertices
+  const double x = l.e.y() > 0 ? r.hi.x() : r.lo.x(), y = l.e.x() > 0 ? r.lo.y() : r.hi.y();
+  return l.e.x() * (y - l.s.y()) - l.e.y() * (x - l.s.x()) > 2 * l.tol;
 }
 
 // For a ring that a line leaves outside or touching (nothing inside): the mean of its vertices on
@@ -169,7 +163,8 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
   out.x[w] = out.x[0];
   out.y[w] = out.y[0];
   out.on_a[w] = out.on_a[0];
-  out.set_box(Vec2(lo_x, lo_y), Vec2(hi_x, hi_y));
+  out.lo = Vec2(lo_x, lo_y);
+  out.hi = Vec2(hi_x, hi_y);
   n_in = inside;
   n_out = outside;
 }
@@ -312,36 +307,44 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   const int k_n = cur->n;
   const Vec2 p0(cur->x[0], cur->y[0]);
   constexpr std::array<double, 3> weight{0.0, 1.0, 0.5};
-  double a2 = 0;
-  Vec2 mom = Vec2::Zero(), s = Vec2::Zero();
+  // S and the crossings first, so that the square root and the division for the normal start
+  // while the area and the centroid are being summed.
+  Vec2 s = Vec2::Zero();
   unsigned owners = 0;  // bit k set: some edge has owner k
-  // p (vertex k) and before (the owner of the edge ending at it) are carried over from step k − 1.
-  Vec2 p = Vec2::Zero();
   unsigned char before = cur->on_a[static_cast<std::size_t>(k_n - 1)];
-  for (int k = 0; k < k_n; ++k) {
-    const auto ku = static_cast<std::size_t>(k), kn = ku + 1;
-    const Vec2 q = Vec2(cur->x[kn], cur->y[kn]) - p0;
-    const double c = cross(p, q);
-    a2 += c;
-    mom += c * (p + q);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) {
     // S = Σ over a's edges of the edge vector (+ half of each shared edge) = Σ_k (w_{k−1} − w_k) p_k
     // with weights w = 0, 1, ½ for b, a, shared: the chains' Σ (P_out − P_in), antisymmetric even
     // when edges are shared (shared edges are half a's and half b's from either side).
-    const unsigned char now = cur->on_a[ku];
+    const unsigned char now = cur->on_a[k];
     owners |= 1U << now;
     if (now != before) {
+      const Vec2 p = Vec2(cur->x[k], cur->y[k]) - p0;
       const double dw = weight[before] - weight[now];
       s += dw * p;
       // at most one crossing per vertex, and the ring has at most ring_cap = max_crossings vertices
       r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, (dw > 0) != swapped};
     }
+    before = now;
+  }
+  const double length = s.norm();
+  const Vec2 normal = Vec2(s.y(), -s.x()) / length;
+  double a2 = 0;
+  Vec2 mom = Vec2::Zero();
+  // p (vertex k) is carried over from step k − 1.
+  Vec2 p = Vec2::Zero();
+  for (int k = 0; k < k_n; ++k) {
+    const auto kn = static_cast<std::size_t>(k) + 1;
+    const Vec2 q = Vec2(cur->x[kn], cur->y[kn]) - p0;
+    const double c = cross(p, q);
+    a2 += c;
+    mom += c * (p + q);
     if constexpr (WithRegion) region->push_back(p + p0 + o);
     p = q;
-    before = now;
   }
   if (r.n_crossings > 2) r.flags |= bit(OverlapFlag::multiple_crossings);
   r.line = swapped ? Vec2(-s) : s;
-  r.length = s.norm();
+  r.length = length;
   if (!(0.5 * a2 > tol * size)) {
     Vec2 mean = Vec2::Zero();
     for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) mean += Vec2(cur->x[k], cur->y[k]) - p0;
@@ -355,7 +358,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   if ((owners & 1U << owner_b) == 0) r.flags |= bit(swapped ? OverlapFlag::b_in_a : OverlapFlag::a_in_b);
   if ((owners & 1U << owner_a) == 0) r.flags |= bit(swapped ? OverlapFlag::a_in_b : OverlapFlag::b_in_a);
   if (r.length > vanishing_line_length * size) {
-    r.normal = Vec2(r.line.y(), -r.line.x()) / r.length;
+    r.normal = swapped ? Vec2(-normal) : normal;
   } else {
     r.flags |= bit(OverlapFlag::vanishing_line);
   }
