@@ -328,7 +328,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     before = now;
   }
   const double length = s.norm();
-  const Vec2 normal = Vec2(s.y(), -s.x()) / length;
+  const Vec2 normal = Vec2(s.y(), -s.x()) / length;  // kept only when length is not vanishing
   double a2 = 0;
   Vec2 mom = Vec2::Zero();
   // p (vertex k) is carried over from step k − 1.
