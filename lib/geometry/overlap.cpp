@@ -302,13 +302,13 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   }
   if (collinear) r.flags |= bit(OverlapFlag::collinear);
 
-  // Area, centroid and crossings in one pass, about the ring's first vertex p0 so that round-off
-  // scales with the overlap's own size (an overlap far smaller than the pair stays accurate).
+  // Crossings, S, area and centroid, about the ring's first vertex p0 so that round-off scales with
+  // the overlap's own size (an overlap far smaller than the pair stays accurate). S and the
+  // crossings come first, in a pass of their own, so that |S| (a square root, which the normal
+  // waits for) is under way while the area and the centroid are summed.
   const int k_n = cur->n;
   const Vec2 p0(cur->x[0], cur->y[0]);
   constexpr std::array<double, 3> weight{0.0, 1.0, 0.5};
-  // S and the crossings first, so that the square root and the division for the normal start
-  // while the area and the centroid are being summed.
   Vec2 s = Vec2::Zero();
   unsigned owners = 0;  // bit k set: some edge has owner k
   unsigned char before = cur->on_a[static_cast<std::size_t>(k_n - 1)];
@@ -328,7 +328,6 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     before = now;
   }
   const double length = s.norm();
-  const Vec2 normal = Vec2(s.y(), -s.x()) / length;  // kept only when length is not vanishing
   double a2 = 0;
   Vec2 mom = Vec2::Zero();
   // p (vertex k) is carried over from step k − 1.
@@ -358,7 +357,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   if ((owners & 1U << owner_b) == 0) r.flags |= bit(swapped ? OverlapFlag::b_in_a : OverlapFlag::a_in_b);
   if ((owners & 1U << owner_a) == 0) r.flags |= bit(swapped ? OverlapFlag::a_in_b : OverlapFlag::b_in_a);
   if (r.length > vanishing_line_length * size) {
-    r.normal = swapped ? Vec2(-normal) : normal;
+    r.normal = Vec2(r.line.y(), -r.line.x()) / r.length;
   } else {
     r.flags |= bit(OverlapFlag::vanishing_line);
   }
