@@ -4,11 +4,15 @@
 //   bench_shear --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Counters: steps_per_s, contacts_per_particle, and the share of each phase of the step.
+// BM_OverlapContacts: overlap() alone on the sheared 16 × 16 sample's contacts (the step's own pairs).
+#include <gouge/geometry/box.hpp>
+#include <gouge/geometry/overlap.hpp>
 #include <gouge/sample/sample.hpp>
 #include <gouge/sim/simulation.hpp>
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -69,9 +73,45 @@ void BM_ShearStep(benchmark::State& state) {
   for (auto _ : state) shear_step_once(sim);
 }
 
+/// overlap() alone on the contacts of the sheared 16 × 16 sample, as the step calls it (boxes
+/// given, j's periodic image next to i): the kernel on the simulation's own pairs, which differ from
+/// bench_overlap's (neighbouring cells share a face of about their own length, so the overlap
+/// reaches both corners of it and needs more clips).
+void BM_OverlapContacts(benchmark::State& state) {
+  const auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)));
+  struct Contact {
+    gouge::geometry::Polygon a, b;
+    gouge::geometry::Box box_a, box_b;
+  };
+  std::vector<Contact> contacts;
+  const double width = sim.width();
+  sim.for_each_contact([&](const gouge::ContactView& c) {
+    const double dx = sim.position(c.j).x() - sim.position(c.i).x();
+    const double shift = std::abs(dx) > 0.5 * width ? width * std::round(dx / width) : 0.0;
+    Contact k;
+    for (const gouge::Vec2& v : sim.vertices(c.i)) k.a.push_back(v);
+    for (const gouge::Vec2& v : sim.vertices(c.j)) k.b.push_back({v.x() - shift, v.y()});
+    k.box_a = gouge::geometry::bounding_box(k.a.vertices());
+    k.box_b = gouge::geometry::bounding_box(k.b.vertices());
+    contacts.push_back(k);
+  });
+  if (contacts.empty()) {
+    state.SkipWithError("no contacts");
+    return;
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Contact& c = contacts[k];
+    k = k + 1 == contacts.size() ? 0 : k + 1;
+    benchmark::DoNotOptimize(gouge::geometry::overlap(c.a.vertices(), c.box_a, c.b.vertices(), c.box_b));
+  }
+  state.counters["contacts"] = static_cast<double>(contacts.size());
+}
+
 }  // namespace
 
 // Args: {lattice size, phase timing}
 BENCHMARK(BM_Shear<gouge::Gear5>)->Args({16, 0})->Args({32, 0})->Args({16, 1})->Args({32, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Shear<gouge::VelocityVerlet>)->Args({16, 0})->Args({32, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearStep)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OverlapContacts)->Arg(16);
