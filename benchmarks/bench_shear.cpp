@@ -5,6 +5,7 @@
 //
 // Counters: steps_per_s, contacts_per_particle, and the share of each phase of the step.
 // BM_OverlapContacts: overlap() alone on the sheared 16 × 16 sample's contacts (the step's own pairs).
+#include <gouge/boundary/shear_cell.hpp>
 #include <gouge/geometry/box.hpp>
 #include <gouge/geometry/overlap.hpp>
 #include <gouge/sample/sample.hpp>
@@ -12,7 +13,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -86,8 +86,7 @@ void BM_OverlapContacts(benchmark::State& state) {
   std::vector<Contact> contacts;
   const double width = sim.width();
   sim.for_each_contact([&](const gouge::ContactView& c) {
-    const double dx = sim.position(c.j).x() - sim.position(c.i).x();
-    const double shift = std::abs(dx) > 0.5 * width ? width * std::round(dx / width) : 0.0;
+    const double shift = gouge::image_shift(sim.position(c.j).x() - sim.position(c.i).x(), width);
     Contact k;
     for (const gouge::Vec2& v : sim.vertices(c.i)) k.a.push_back(v);
     for (const gouge::Vec2& v : sim.vertices(c.j)) k.b.push_back({v.x() - shift, v.y()});

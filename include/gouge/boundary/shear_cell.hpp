@@ -46,4 +46,11 @@ struct WallVelocities {
   return dx - width * std::round(dx / width);
 }
 
+/// The multiple of width that takes dx to its minimum image (dx − image_shift is within half a
+/// period), found without a division when |dx| ≤ width/2 already: the shift of a periodic image in
+/// the contact loop.
+[[nodiscard]] inline double image_shift(double dx, double width) noexcept {
+  return std::abs(dx) > 0.5 * width ? width * std::round(dx / width) : 0.0;
+}
+
 }  // namespace gouge

@@ -559,7 +559,7 @@ class Simulation {
     const geometry::Box* const box = box_.data();
     const double* const motion = motion_.data();
     PairCache* const cache = pair_cache_.data();
-    const double width = width_, half_width = 0.5 * width_;
+    const double width = width_;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const std::uint32_t i = pairs[p].i, j = pairs[p].j;
       Record& rec = records_[p];
@@ -571,8 +571,7 @@ class Simulation {
         cache[p].distance = 0;
         continue;
       }
-      const double dx = xs[j] - xs[i];  // j's image next to i is at x_j − shift
-      const double shift = std::abs(dx) > half_width ? width * std::round(dx / width) : 0.0;
+      const double shift = image_shift(xs[j] - xs[i], width);  // j's image next to i is at x_j − shift
       if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift) {
         if (rec.active != 0) rec = Record{};
         cache[p].distance = 0;
