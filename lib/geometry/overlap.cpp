@@ -13,26 +13,26 @@ constexpr int ring_cap = max_overlap_vertices;
 
 constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::uint32_t>(f); }
 
-// The polygon being clipped, in coordinates relative to a local origin, stored as separate x and y
-// arrays. on_a[k] tells on whose boundary the edge from vertex k to vertex k + 1 lies: a's (1), an
-// edge line of b (0), or both (shared: an edge of a on an edge line of b, the two interiors on the
-// same side). A vertex where the owner changes from a to b is a P_out, from b to a a P_in. lo, hi:
+// The polygon being clipped, in coordinates relative to a local origin, each vertex one packed
+// (x, y) pair, so that its distance, crossing point and box update are one vector operation each.
+// on_a[k] tells on whose boundary the edge from vertex k to vertex k + 1 lies: a's (1), an edge
+// line of b (0), or both (shared: an edge of a on an edge line of b, the two interiors on the same
+// side). A vertex where the owner changes from a to b is a P_out, from b to a a P_in. lo, hi:
 // the bounding box of the vertices, for the skip test.
 constexpr unsigned char owner_b = 0, owner_a = 1, owner_both = 2;
 
 // Room for one clip of a full ring (a clip at most doubles the count) and a copy of vertex 0 after
-// the last one (x[n] = x[0], y[n] = y[0]; on_a[n] is read but never used), so that the loops over
-// the edges need no wrap-around; compute() refuses a ring above ring_cap vertices, which only
-// non-convex input can make.
+// the last one (p[n] = p[0]; on_a[n] is read but never used), so that the loops over the edges
+// need no wrap-around; compute() refuses a ring above ring_cap vertices, which only non-convex
+// input can make.
 struct Ring {
-  std::array<double, 2 * ring_cap + 1> x, y;
+  std::array<Vec2, 2 * ring_cap + 1> p;
   std::array<unsigned char, 2 * ring_cap + 1> on_a;
   int n = 0;
   Vec2 lo, hi;  // the bounding box
   // the interface clip() reads its input through (shared with PolygonSource)
   [[nodiscard]] int size() const noexcept { return n; }
-  [[nodiscard]] double px(std::size_t k) const noexcept { return x[k]; }
-  [[nodiscard]] double py(std::size_t k) const noexcept { return y[k]; }
+  [[nodiscard]] Vec2 point(std::size_t k) const noexcept { return p[k]; }
   [[nodiscard]] unsigned char owner(std::size_t k) const noexcept { return on_a[k]; }
 };
 
@@ -42,17 +42,18 @@ struct PolygonSource {
   std::span<const Vec2> p;
   Vec2 o;
   [[nodiscard]] int size() const noexcept { return static_cast<int>(p.size()); }
-  [[nodiscard]] double px(std::size_t k) const noexcept { return p[k].x() - o.x(); }
-  [[nodiscard]] double py(std::size_t k) const noexcept { return p[k].y() - o.y(); }
+  [[nodiscard]] Vec2 point(std::size_t k) const noexcept { return p[k] - o; }
   [[nodiscard]] static unsigned char owner(std::size_t) noexcept { return owner_a; }
 };
 
-// An edge line of b: the point s, the direction e and the on-the-line tolerance of the distance
-// measure d(p) = cross(e, p − s), which is positive on b's side.
+// An edge line of b: the point s, the normal v = (−e_y, e_x) of the edge vector e (pointing into
+// b), the on-the-line tolerance of the distance measure d(p) = v·(p − s) = cross(e, p − s), which is
+// positive on b's side, and skip_above = v·s + 2·tol for the skip test.
 struct Line {
   Vec2 s;
-  Vec2 e;
+  Vec2 v;
   double tol;
+  double skip_above;
 };
 
 // Bounding box of a vertex list (at least one vertex) and the sum of its coordinates, in one pass:
@@ -77,12 +78,14 @@ inline double box_and_sum(std::span<const Vec2> p, Box& box) noexcept {
 }
 
 // True when the ring's bounding box lies on b's side of the line by more than the tolerance:
-// then every vertex is inside (d > tol), and the line cuts nothing.
+// then every vertex is inside (d > tol), and the line cuts nothing. The distance of the box's
+// corner nearest the line (the one that minimises d) is v·corner − v·s, and v·corner takes per
+// coordinate the smaller of v·lo and v·hi. Twice the tolerance, as this rounds differently from
+// the distances of the vertices; the test only decides whether a clip that would change nothing
+// is run, so it cannot change a result.
 bool box_inside(const Line& l, const Ring& r) noexcept {
-  // the distance of the box's corner nearest the line (the one that minimises d), without
-  // branches; twice the tolerance, as this rounds differently from the distances of the vertices
-  const double x = l.e.y() > 0 ? r.hi.x() : r.lo.x(), y = l.e.x() > 0 ? r.lo.y() : r.hi.y();
-  return l.e.x() * (y - l.s.y()) - l.e.y() * (x - l.s.x()) > 2 * l.tol;
+  const Vec2 near = l.v.cwiseProduct(r.lo).cwiseMin(l.v.cwiseProduct(r.hi));
+  return near.x() + near.y() > l.skip_above;
 }
 
 // For a ring that a line leaves outside or touching (nothing inside): the mean of its vertices on
@@ -91,9 +94,8 @@ bool common_points(const Ring& r, const Line& l, Vec2& mean) noexcept {
   Vec2 sum = Vec2::Zero();
   int on = 0;
   for (std::size_t k = 0; k < static_cast<std::size_t>(r.n); ++k) {
-    const double d = l.e.x() * (r.y[k] - l.s.y()) - l.e.y() * (r.x[k] - l.s.x());
-    if (d >= -l.tol) {
-      sum += Vec2(r.x[k], r.y[k]);
+    if (l.v.dot(r.p[k] - l.s) >= -l.tol) {
+      sum += r.p[k];
       ++on;
     }
   }
@@ -110,61 +112,59 @@ template <class Source>
 void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in, int& n_out) noexcept {
   std::size_t w = 0;
   // the output and its bounding box (for the skip test of the next edge)
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  double lo_x = inf, lo_y = inf, hi_x = -inf, hi_y = -inf;
-  const auto emit = [&](double x, double y, unsigned char on_a) {
-    out.x[w] = x;
-    out.y[w] = y;
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  const auto emit = [&](const Vec2& p, unsigned char on_a) {
+    out.p[w] = p;
     out.on_a[w++] = on_a;
-    lo_x = std::min(lo_x, x);
-    lo_y = std::min(lo_y, y);
-    hi_x = std::max(hi_x, x);
-    hi_y = std::max(hi_y, y);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
   };
-  const double tol = l.tol, ex = l.e.x(), ey = l.e.y(), sx = l.s.x(), sy = l.s.y();
-  const auto distance = [&](double x, double y) { return ex * (y - sy) - ey * (x - sx); };
-  // The current vertex (xc, yc, its distance dc and the owner oc of its outgoing edge) is carried
-  // over from the previous step's next vertex.
-  const double x0 = in.px(0), y0 = in.py(0), d0 = distance(x0, y0);
+  const double tol = l.tol;
+  const Vec2 s = l.s, v = l.v;
+  // v·(p − s), rounded as cross(e, p − s) is: −e_y (x − s_x) + e_x (y − s_y)
+  const auto distance = [&](const Vec2& p) { return v.dot(p - s); };
+  // The current vertex (pc, its distance dc and the owner oc of its outgoing edge) is carried over
+  // from the previous step's next vertex.
+  const Vec2 p0 = in.point(0);
+  const double d0 = distance(p0);
   const unsigned char o0 = in.owner(0);
-  double xc = x0, yc = y0, dc = d0;
+  Vec2 pc = p0;
+  double dc = d0;
   unsigned char oc = o0;
   int inside = 0, outside = 0;
-  const auto step = [&](double xn, double yn, double dn, unsigned char on) {
+  const auto step = [&](const Vec2& pn, double dn, unsigned char on) {
     const bool next_out = dn < -tol;
     const auto crossing = [&](unsigned char on_a) {
       const double t = dc / (dc - dn);
-      emit(xc + t * (xn - xc), yc + t * (yn - yc), on_a);
+      emit(pc + t * (pn - pc), on_a);
     };
     if (dc > tol) {  // inside: keep it; leaving? add the crossing, from which the edge follows b
       ++inside;
-      emit(xc, yc, oc);
+      emit(pc, oc);
       if (next_out) crossing(owner_b);
     } else if (dc >= -tol) {  // on the line: keep it; the edge follows b if the next is outside
       const bool next_on = dn <= tol && !next_out;  // then this edge lies on the line
       collinear = collinear || next_on;
-      emit(xc, yc, next_out ? owner_b : next_on && oc == owner_a ? owner_both : oc);
+      emit(pc, next_out ? owner_b : next_on && oc == owner_a ? owner_both : oc);
     } else {
       ++outside;
       if (dn > tol) crossing(oc);  // outside, next inside: the crossing, continuing along the old edge
     }
-    xc = xn;
-    yc = yn;
+    pc = pn;
     dc = dn;
     oc = on;
   };
   const auto n = static_cast<std::size_t>(in.size());
   for (std::size_t k = 1; k < n; ++k) {
-    const double xn = in.px(k), yn = in.py(k);
-    step(xn, yn, distance(xn, yn), in.owner(k));
+    const Vec2 pn = in.point(k);
+    step(pn, distance(pn), in.owner(k));
   }
-  step(x0, y0, d0, o0);
+  step(p0, d0, o0);
   out.n = static_cast<int>(w);
-  out.x[w] = out.x[0];
-  out.y[w] = out.y[0];
+  out.p[w] = out.p[0];
   out.on_a[w] = out.on_a[0];
-  out.lo = Vec2(lo_x, lo_y);
-  out.hi = Vec2(hi_x, hi_y);
+  out.lo = lo;
+  out.hi = hi;
   n_in = inside;
   n_out = outside;
 }
@@ -216,13 +216,15 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // Work relative to the centre of the boxes' intersection, so that round-off scales with the
   // overlap, not with the distance from the world origin.
   const Vec2 o = 0.5 * (ba.lo.cwiseMax(bb.lo) + ba.hi.cwiseMin(bb.hi));
-  // b's edge lines, once: vertex, edge vector and on-the-line tolerance of each edge.
+  // b's edge lines, once: vertex, normal, on-the-line tolerance and skip threshold of each edge.
   std::array<Line, cap> lines;
   for (std::size_t j = 0; j < m; ++j) lines[j].s = b[j] - o;
   for (std::size_t j = 0; j < m; ++j) {
     Line& l = lines[j];
-    l.e = lines[j + 1 == m ? 0 : j + 1].s - l.s;
-    l.tol = tol * (std::abs(l.e.x()) + std::abs(l.e.y()));
+    const Vec2 e = lines[j + 1 == m ? 0 : j + 1].s - l.s;
+    l.v = Vec2(-e.y(), e.x());
+    l.tol = tol * (std::abs(e.x()) + std::abs(e.y()));
+    l.skip_above = l.v.dot(l.s) + 2 * l.tol;
   }
   // The edge of b that faces a most directly (largest cosine between its outward normal and the
   // direction u from b's box centre to a's): in a face contact that is the face, and clipping by
@@ -240,10 +242,10 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   {
     const Line& l1 = lines[first];
     const Line& l0 = lines[first == 0 ? m - 1 : first - 1];
-    const double s1 = l1.e.y() * u.x() - l1.e.x() * u.y(), s0 = l0.e.y() * u.x() - l0.e.x() * u.y();
+    const double s1 = -l1.v.dot(u), s0 = -l0.v.dot(u);  // cross(u, e), rounded as e_y u_x − e_x u_y
     // cos² = s²/|e|² with the sign of s: take the edge into the support vertex when it faces u more
     // (or as much, and comes first: ties go to the lower index)
-    const double c0 = s0 * std::abs(s0) * l1.e.squaredNorm(), c1 = s1 * std::abs(s1) * l0.e.squaredNorm();
+    const double c0 = s0 * std::abs(s0) * l1.v.squaredNorm(), c1 = s1 * std::abs(s1) * l0.v.squaredNorm();
     if (c0 > c1 || (c0 == c1 && s0 > 0 && first != 0)) {
       first = first == 0 ? m - 1 : first - 1;
     }
@@ -279,10 +281,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   };
   clip(PolygonSource{a, o}, lines[first], *next, on_line, n_in, n_out);
   if (n_in == 0 && n_out > 0) {  // apart or touching: settle() looks for a's common points
-    for (std::size_t i = 0; i < n; ++i) {
-      r0.x[i] = a[i].x() - o.x();
-      r0.y[i] = a[i].y() - o.y();
-    }
+    for (std::size_t i = 0; i < n; ++i) r0.p[i] = a[i] - o;
     r0.n = static_cast<int>(n);
   }
   if (!settle(lines[first])) return r;
@@ -307,7 +306,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // crossings come first, in a pass of their own, so that |S| (a square root, which the normal
   // waits for) is under way while the area and the centroid are summed.
   const int k_n = cur->n;
-  const Vec2 p0(cur->x[0], cur->y[0]);
+  const Vec2 p0 = cur->p[0];
   constexpr std::array<double, 3> weight{0.0, 1.0, 0.5};
   Vec2 s = Vec2::Zero();
   unsigned owners = 0;  // bit k set: some edge has owner k
@@ -319,7 +318,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     const unsigned char now = cur->on_a[k];
     owners |= 1U << now;
     if (now != before) {
-      const Vec2 p = Vec2(cur->x[k], cur->y[k]) - p0;
+      const Vec2 p = cur->p[k] - p0;
       const double dw = weight[before] - weight[now];
       s += dw * p;
       // at most one crossing per vertex, and the ring has at most ring_cap = max_crossings vertices
@@ -334,7 +333,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   Vec2 p = Vec2::Zero();
   for (int k = 0; k < k_n; ++k) {
     const auto kn = static_cast<std::size_t>(k) + 1;
-    const Vec2 q = Vec2(cur->x[kn], cur->y[kn]) - p0;
+    const Vec2 q = cur->p[kn] - p0;
     const double c = cross(p, q);
     a2 += c;
     mom += c * (p + q);
@@ -346,7 +345,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   r.length = length;
   if (!(0.5 * a2 > tol * size)) {
     Vec2 mean = Vec2::Zero();
-    for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) mean += Vec2(cur->x[k], cur->y[k]) - p0;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) mean += cur->p[k] - p0;
     r.centroid = mean / static_cast<double>(k_n) + p0 + o;
     r.flags |= bit(OverlapFlag::touching);
     return r;
