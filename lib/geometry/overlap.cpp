@@ -30,9 +30,12 @@ struct Ring {
   std::array<unsigned char, 2 * ring_cap + 1> on_a;
   int n = 0;
   Vec2 lo, hi;  // the bounding box
-  // the interface clip() reads its input through (shared with PolygonSource)
+  // the interface clip() reads its input through (shared with PolygonSource): the vertex count,
+  // a pointer to the stored vertices (clip() walks it), the vertex a stored one stands for, and the
+  // owner of vertex k's outgoing edge
   [[nodiscard]] int size() const noexcept { return n; }
-  [[nodiscard]] Vec2 point(std::size_t k) const noexcept { return p[k]; }
+  [[nodiscard]] const Vec2* points() const noexcept { return p.data(); }
+  [[nodiscard]] static Vec2 point(const Vec2* q) noexcept { return *q; }
   [[nodiscard]] unsigned char owner(std::size_t k) const noexcept { return on_a[k]; }
 };
 
@@ -42,7 +45,8 @@ struct PolygonSource {
   std::span<const Vec2> p;
   Vec2 o;
   [[nodiscard]] int size() const noexcept { return static_cast<int>(p.size()); }
-  [[nodiscard]] Vec2 point(std::size_t k) const noexcept { return p[k] - o; }
+  [[nodiscard]] const Vec2* points() const noexcept { return p.data(); }
+  [[nodiscard]] Vec2 point(const Vec2* q) const noexcept { return *q - o; }
   [[nodiscard]] static unsigned char owner(std::size_t) noexcept { return owner_a; }
 };
 
@@ -110,12 +114,14 @@ bool common_points(const Ring& r, const Line& l, Vec2& mean) noexcept {
 // is untouched and the caller handles the pair as separated or touching.
 template <class Source>
 void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in, int& n_out) noexcept {
-  std::size_t w = 0;
-  // the output and its bounding box (for the skip test of the next edge)
+  // the output, written through pointers (a 16-byte stride is no addressing mode), and its
+  // bounding box (for the skip test of the next edge)
+  Vec2* out_p = out.p.data();
+  unsigned char* out_on_a = out.on_a.data();
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  const auto emit = [&](const Vec2& p, unsigned char on_a) {
-    out.p[w] = p;
-    out.on_a[w++] = on_a;
+  const auto emit = [&](Vec2 p, unsigned char on_a) {
+    *out_p++ = p;
+    *out_on_a++ = on_a;
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   };
@@ -125,14 +131,15 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
   const auto distance = [&](const Vec2& p) { return v.dot(p - s); };
   // The current vertex (pc, its distance dc and the owner oc of its outgoing edge) is carried over
   // from the previous step's next vertex.
-  const Vec2 p0 = in.point(0);
+  const Vec2* q = in.points();
+  const Vec2 p0 = in.point(q);
   const double d0 = distance(p0);
   const unsigned char o0 = in.owner(0);
   Vec2 pc = p0;
   double dc = d0;
   unsigned char oc = o0;
   int inside = 0, outside = 0;
-  const auto step = [&](const Vec2& pn, double dn, unsigned char on) {
+  const auto step = [&](Vec2 pn, double dn, unsigned char on) {
     const bool next_out = dn < -tol;
     const auto crossing = [&](unsigned char on_a) {
       const double t = dc / (dc - dn);
@@ -156,13 +163,13 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
   };
   const auto n = static_cast<std::size_t>(in.size());
   for (std::size_t k = 1; k < n; ++k) {
-    const Vec2 pn = in.point(k);
+    const Vec2 pn = in.point(++q);
     step(pn, distance(pn), in.owner(k));
   }
   step(p0, d0, o0);
-  out.n = static_cast<int>(w);
-  out.p[w] = out.p[0];
-  out.on_a[w] = out.on_a[0];
+  out.n = static_cast<int>(out_p - out.p.data());
+  *out_p = out.p[0];
+  *out_on_a = out.on_a[0];
   out.lo = lo;
   out.hi = hi;
   n_in = inside;
