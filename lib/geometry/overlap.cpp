@@ -224,11 +224,13 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // overlap, not with the distance from the world origin.
   const Vec2 o = 0.5 * (ba.lo.cwiseMax(bb.lo) + ba.hi.cwiseMin(bb.hi));
   // b's edge lines, once: vertex, normal, on-the-line tolerance and skip threshold of each edge.
-  std::array<Line, cap> lines;
+  // (lines[m].s repeats lines[0].s, so that each edge's next vertex needs no wrap-around)
+  std::array<Line, cap + 1> lines;
   for (std::size_t j = 0; j < m; ++j) lines[j].s = b[j] - o;
+  lines[m].s = lines[0].s;
   for (std::size_t j = 0; j < m; ++j) {
     Line& l = lines[j];
-    const Vec2 e = lines[j + 1 == m ? 0 : j + 1].s - l.s;
+    const Vec2 e = lines[j + 1].s - l.s;
     l.v = Vec2(-e.y(), e.x());
     l.tol = tol * (std::abs(e.x()) + std::abs(e.y()));
     l.skip_above = l.v.dot(l.s) + 2 * l.tol;
@@ -242,7 +244,9 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   double best = u.dot(lines[0].s);
   for (std::size_t j = 1; j < m; ++j) {
     const double d = u.dot(lines[j].s);
-    const bool better = d > best;  // selects rather than branches: which vertex wins is random
+    // which vertex wins is random, yet the compiler's branches here measured faster than a
+    // branch-free mask, which chains every comparison to the next
+    const bool better = d > best;
     first = better ? j : first;
     best = better ? d : best;
   }
@@ -341,7 +345,8 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   for (int k = 0; k < k_n; ++k) {
     const auto kn = static_cast<std::size_t>(k) + 1;
     const Vec2 q = cur->p[kn] - p0;
-    const double c = cross(p, q);
+    const Vec2 t = p.cwiseProduct(q.reverse());  // cross(p, q) = p_x q_y − p_y q_x
+    const double c = t.x() - t.y();
     a2 += c;
     mom += c * (p + q);
     if constexpr (WithRegion) region->push_back(p + p0 + o);
