@@ -224,16 +224,26 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // overlap, not with the distance from the world origin.
   const Vec2 o = 0.5 * (ba.lo.cwiseMax(bb.lo) + ba.hi.cwiseMin(bb.hi));
   // b's edge lines, once: vertex, normal, on-the-line tolerance and skip threshold of each edge.
-  // (lines[m].s repeats lines[0].s, so that each edge's next vertex needs no wrap-around)
-  std::array<Line, cap + 1> lines;
-  for (std::size_t j = 0; j < m; ++j) lines[j].s = b[j] - o;
-  lines[m].s = lines[0].s;
-  for (std::size_t j = 0; j < m; ++j) {
-    Line& l = lines[j];
-    const Vec2 e = lines[j + 1].s - l.s;
+  // (in one pass, each edge's end carried over as the next edge's start; the last edge ends at
+  // the first vertex)
+  std::array<Line, cap> lines;
+  const auto set_line = [&](Line& l, const Vec2& start, const Vec2& end) {
+    const Vec2 e = end - start;
+    l.s = start;
     l.v = Vec2(-e.y(), e.x());
     l.tol = tol * (std::abs(e.x()) + std::abs(e.y()));
     l.skip_above = l.v.dot(l.s) + 2 * l.tol;
+  };
+  {
+    const Vec2* q = b.data();
+    const Vec2 s0 = q[0] - o;
+    Vec2 start = s0;
+    for (std::size_t j = 0; j + 1 < m; ++j) {
+      const Vec2 end = q[j + 1] - o;
+      set_line(lines[j], start, end);
+      start = end;
+    }
+    set_line(lines[m - 1], start, s0);
   }
   // The edge of b that faces a most directly (largest cosine between its outward normal and the
   // direction u from b's box centre to a's): in a face contact that is the face, and clipping by
