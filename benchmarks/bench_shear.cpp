@@ -4,6 +4,8 @@
 //   bench_shear --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Counters: steps_per_s, contacts_per_particle, and the share of each phase of the step.
+// BM_ShearSteady: the 16 × 16 Gear5 step after a transient five times longer, which the contact
+// network has left (the figure to quote for steady shear; BM_Shear's rows compare builds).
 // BM_OverlapContacts: overlap() alone on the sheared 16 × 16 sample's contacts (the step's own pairs).
 #include <gouge/boundary/shear_cell.hpp>
 #include <gouge/geometry/box.hpp>
@@ -16,16 +18,20 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <utility>
 
 namespace {
 
 constexpr std::uint64_t transient_steps = 20000;  // strain 0.125 at the benchmark's shear rate
+// Strain 0.625: after 20,000 steps the contact count is still rising (4.41 contacts per particle
+// at 16 × 16, against 4.63 from about 65,000 steps on).
+constexpr std::uint64_t steady_transient_steps = 100000;
 
-/// A sheared simulation after its transient, built once per (integrator, size).
+/// A sheared simulation after `transient` steps, built once per (integrator, size, transient).
 template <class Integ>
-gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n) {
-  static std::map<int, std::unique_ptr<gouge::Simulation<gouge::DefaultLaw, Integ>>> cache;
-  auto& slot = cache[n];
+gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n, std::uint64_t transient = transient_steps) {
+  static std::map<std::pair<int, std::uint64_t>, std::unique_ptr<gouge::Simulation<gouge::DefaultLaw, Integ>>> cache;
+  auto& slot = cache[{n, transient}];
   if (!slot) {
     gouge::sample::SampleOptions so;
     so.nx = n;
@@ -36,23 +42,23 @@ gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n) {
     // (about every 400 steps), so the paper's rate runs slightly faster.
     p.shear_rate = 1.25e-3;
     slot = std::make_unique<gouge::Simulation<gouge::DefaultLaw, Integ>>(gouge::sample::generate(so), p);
-    slot->run(transient_steps);
+    slot->run(transient);
   }
   return *slot;
 }
 
-template <class Integ>
-void BM_Shear(benchmark::State& state) {
-  auto& sim = sheared<Integ>(static_cast<int>(state.range(0)));
+/// Times steps of sim, with the phase split when phases is set.
+template <class Sim>
+void time_steps(benchmark::State& state, Sim& sim, bool phases) {
   sim.reset_phase_times();
-  sim.set_phase_timing(state.range(1) != 0);
+  sim.set_phase_timing(phases);
   for (auto _ : state) sim.step();
   sim.set_phase_timing(false);
   const auto o = sim.observe();
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["contacts_per_particle"] = o.coordination;
   state.counters["particles"] = static_cast<double>(sim.size());
-  if (state.range(1) != 0) {
+  if (phases) {
     const auto& t = sim.phase_times();
     const double total = t.integration + t.neighbors + t.vertices + t.contacts;
     state.counters["share_integration"] = t.integration / total;
@@ -60,6 +66,15 @@ void BM_Shear(benchmark::State& state) {
     state.counters["share_vertices"] = t.vertices / total;
     state.counters["share_contacts"] = t.contacts / total;
   }
+}
+
+template <class Integ>
+void BM_Shear(benchmark::State& state) {
+  time_steps(state, sheared<Integ>(static_cast<int>(state.range(0))), state.range(1) != 0);
+}
+
+void BM_ShearSteady(benchmark::State& state) {
+  time_steps(state, sheared<gouge::Gear5>(static_cast<int>(state.range(0)), steady_transient_steps), false);
 }
 
 /// One step behind a call that is never inlined, so that callgrind counts exactly the timed steps
@@ -112,5 +127,6 @@ void BM_OverlapContacts(benchmark::State& state) {
 // Args: {lattice size, phase timing}
 BENCHMARK(BM_Shear<gouge::Gear5>)->Args({16, 0})->Args({32, 0})->Args({16, 1})->Args({32, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Shear<gouge::VelocityVerlet>)->Args({16, 0})->Args({32, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShearSteady)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearStep)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverlapContacts)->Arg(16);
