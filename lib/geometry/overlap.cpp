@@ -127,7 +127,8 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
   };
   const double tol = l.tol;
   const Vec2 s = l.s, v = l.v;
-  // v·(p − s), rounded as cross(e, p − s) is: −e_y (x − s_x) + e_x (y − s_y)
+  // v·(p − s) = −e_y (x − s_x) + e_x (y − s_y): the same bits as cross(e, p − s) =
+  // e_x (y − s_y) − e_y (x − s_x), as negation is exact and addition commutes
   const auto distance = [&](const Vec2& p) { return v.dot(p - s); };
   // The current vertex (pc, its distance dc and the owner oc of its outgoing edge) is carried over
   // from the previous step's next vertex.
