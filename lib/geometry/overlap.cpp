@@ -356,8 +356,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   for (int k = 0; k < k_n; ++k) {
     const auto kn = static_cast<std::size_t>(k) + 1;
     const Vec2 q = cur->p[kn] - p0;
-    const Vec2 t = p.cwiseProduct(q.reverse());  // cross(p, q) = p_x q_y − p_y q_x
-    const double c = t.x() - t.y();
+    const double c = cross(p, q);
     a2 += c;
     mom += c * (p + q);
     if constexpr (WithRegion) region->push_back(p + p0 + o);
