@@ -52,7 +52,7 @@ struct PolygonSource {
 
 // An edge line of b: the point s, the normal v = (−e_y, e_x) of the edge vector e (pointing into
 // b), the on-the-line tolerance of the distance measure d(p) = v·(p − s) = cross(e, p − s), which is
-// positive on b's side, and skip_above = v·s + 2·tol for the skip test.
+// positive on b's side, and skip_above = v·s + the pair's skip margin, for the skip test.
 struct Line {
   Vec2 s;
   Vec2 v;
@@ -81,12 +81,12 @@ inline double box_and_sum(std::span<const Vec2> p, Box& box) noexcept {
   return sum.x() + sum.y();
 }
 
-// True when the ring's bounding box lies on b's side of the line by more than the tolerance:
+// True when the ring's bounding box lies on b's side of the line by more than the skip margin:
 // then every vertex is inside (d > tol), and the line cuts nothing. The distance of the box's
 // corner nearest the line (the one that minimises d) is v·corner − v·s, and v·corner takes per
-// coordinate the smaller of v·lo and v·hi. Twice the tolerance, as this rounds differently from
-// the distances of the vertices; the test only decides whether a clip that would change nothing
-// is run, so it cannot change a result.
+// coordinate the smaller of v·lo and v·hi. The margin is at least twice the line's tolerance, as
+// this rounds differently from the distances of the vertices; the test only decides whether a
+// clip that would change nothing is run, so it cannot change a result.
 bool box_inside(const Line& l, const Ring& r) noexcept {
   const Vec2 near = l.v.cwiseProduct(r.lo).cwiseMin(l.v.cwiseProduct(r.hi));
   return near.x() + near.y() > l.skip_above;
@@ -126,7 +126,10 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
     hi = hi.cwiseMax(p);
   };
   const double tol = l.tol;
-  const Vec2 s = l.s, v = l.v;
+  // (loaded through a Map: a plain copy made GCC 12 pass both through the stack, on the path to
+  // every distance)
+  const Vec2 s = Eigen::Map<const Vec2, Eigen::Aligned16>(l.s.data());
+  const Vec2 v = Eigen::Map<const Vec2, Eigen::Aligned16>(l.v.data());
   // v·(p − s) = −e_y (x − s_x) + e_x (y − s_y): the same bits as cross(e, p − s) =
   // e_x (y − s_y) − e_y (x − s_x), as negation is exact and addition commutes
   const auto distance = [&](const Vec2& p) { return v.dot(p - s); };
@@ -228,12 +231,15 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // (in one pass, each edge's end carried over as the next edge's start; the last edge ends at
   // the first vertex)
   std::array<Line, cap> lines;
+  // the skip test's margin: twice the largest on-the-line tolerance an edge can have (|e_x| + |e_y|
+  // is at most 2·size), one value for the pair, so that the threshold waits for no edge's tolerance
+  const double skip_margin = 4 * tol * size;
   const auto set_line = [&](Line& l, const Vec2& start, const Vec2& end) {
     const Vec2 e = end - start;
     l.s = start;
     l.v = Vec2(-e.y(), e.x());
     l.tol = tol * (std::abs(e.x()) + std::abs(e.y()));
-    l.skip_above = l.v.dot(l.s) + 2 * l.tol;
+    l.skip_above = l.v.dot(l.s) + skip_margin;
   };
   {
     const Vec2* q = b.data();
