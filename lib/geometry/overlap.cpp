@@ -331,8 +331,8 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
 
   // Crossings, S, area and centroid, about the ring's first vertex p0 so that round-off scales with
   // the overlap's own size (an overlap far smaller than the pair stays accurate). S and the
-  // crossings come first, in a pass of their own, so that |S| (a square root, which the normal
-  // waits for) is under way while the area and the centroid are summed.
+  // crossings come first, in a pass of their own (the two passes fused into one measured no
+  // faster: the square root of |S| and the divisions at the end are off the critical path).
   const int k_n = cur->n;
   const Vec2 p0 = cur->p[0];
   constexpr std::array<double, 3> weight{0.0, 1.0, 0.5};
