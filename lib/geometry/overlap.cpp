@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace gouge::geometry {
 namespace {
 
@@ -59,6 +63,17 @@ struct Line {
   double tol;
   double skip_above;
 };
+
+// v = (−e_y, e_x), the normal of e on its left: one swap and one sign flip (the same bits as
+// negating e_y; written out for SSE2, as GCC 12 otherwise assembles the vector from two halves).
+inline void store_left_normal(const Vec2& e, Vec2& v) noexcept {
+#if defined(__SSE2__)
+  const __m128d p = _mm_load_pd(e.data());  // (Vec2 is 16-byte aligned)
+  _mm_store_pd(v.data(), _mm_xor_pd(_mm_shuffle_pd(p, p, 1), _mm_set_pd(0.0, -0.0)));
+#else
+  v = Vec2(-e.y(), e.x());
+#endif
+}
 
 // Bounding box of a vertex list (at least one vertex) and the sum of its coordinates, in one pass:
 // the sum is non-finite if any coordinate is (or the coordinates are absurdly large).
@@ -237,7 +252,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   const auto set_line = [&](Line& l, const Vec2& start, const Vec2& end) {
     const Vec2 e = end - start;
     l.s = start;
-    l.v = Vec2(-e.y(), e.x());
+    store_left_normal(e, l.v);
     l.tol = tol * (std::abs(e.x()) + std::abs(e.y()));
     l.skip_above = l.v.dot(l.s) + skip_margin;
   };
@@ -245,6 +260,9 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     const Vec2* q = b.data();
     const Vec2 s0 = q[0] - o;
     Vec2 start = s0;
+    // (kept a loop: GCC 12's unrolled copy of a leaner variant stored each normal in two halves,
+    // which the clip's whole-vector load then waited for, 45 % slower in all)
+#pragma GCC unroll 1
     for (std::size_t j = 0; j + 1 < m; ++j) {
       const Vec2 end = q[j + 1] - o;
       set_line(lines[j], start, end);
@@ -337,15 +355,17 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   const Vec2 p0 = cur->p[0];
   constexpr std::array<double, 3> weight{0.0, 1.0, 0.5};
   Vec2 s = Vec2::Zero();
-  unsigned owners = 0;  // bit k set: some edge has owner k
   unsigned char before = cur->on_a[static_cast<std::size_t>(k_n - 1)];
+  // bit k set: some edge has owner k (an owner either owns every edge or begins a run after a
+  // change of owner, so the last edge's owner and each change's new owner are all of them)
+  unsigned owners = 1U << before;
   for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) {
     // S = Σ over a's edges of the edge vector (+ half of each shared edge) = Σ_k (w_{k−1} − w_k) p_k
     // with weights w = 0, 1, ½ for b, a, shared: the chains' Σ (P_out − P_in), antisymmetric even
     // when edges are shared (shared edges are half a's and half b's from either side).
     const unsigned char now = cur->on_a[k];
-    owners |= 1U << now;
     if (now != before) {
+      owners |= 1U << now;
       const Vec2 p = cur->p[k] - p0;
       const double dw = weight[before] - weight[now];
       s += dw * p;
@@ -357,16 +377,18 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   const double length = s.norm();
   double a2 = 0;
   Vec2 mom = Vec2::Zero();
-  // p (vertex k) is carried over from step k − 1.
-  Vec2 p = Vec2::Zero();
-  for (int k = 0; k < k_n; ++k) {
-    const auto kn = static_cast<std::size_t>(k) + 1;
-    const Vec2 q = cur->p[kn] - p0;
+  // Shoelace sums from vertex 1 (the ring has at least three vertices here): the two edges at p0,
+  // the origin, add only exact zeros, which leave the sums' bits as they are.
+  Vec2 p = cur->p[1] - p0;
+  for (int k = 1; k + 1 < k_n; ++k) {
+    const Vec2 q = cur->p[static_cast<std::size_t>(k) + 1] - p0;
     const double c = cross(p, q);
     a2 += c;
     mom += c * (p + q);
-    if constexpr (WithRegion) region->push_back(p + p0 + o);
     p = q;
+  }
+  if constexpr (WithRegion) {  // (each vertex rounded as (p − p0) + p0 + o, as before)
+    for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) region->push_back(cur->p[k] - p0 + p0 + o);
   }
   if (r.n_crossings > 2) r.flags |= bit(OverlapFlag::multiple_crossings);
   r.line = swapped ? Vec2(-s) : s;
