@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #if defined(__SSE2__)
@@ -63,17 +64,6 @@ struct Line {
   double tol;
   double skip_above;
 };
-
-// v = (−e_y, e_x), the normal of e on its left: one swap and one sign flip (the same bits as
-// negating e_y; written out for SSE2, as GCC 12 otherwise assembles the vector from two halves).
-inline void store_left_normal(const Vec2& e, Vec2& v) noexcept {
-#if defined(__SSE2__)
-  const __m128d p = _mm_load_pd(e.data());  // (Vec2 is 16-byte aligned)
-  _mm_store_pd(v.data(), _mm_xor_pd(_mm_shuffle_pd(p, p, 1), _mm_set_pd(0.0, -0.0)));
-#else
-  v = Vec2(-e.y(), e.x());
-#endif
-}
 
 // Bounding box of a vertex list (at least one vertex) and the sum of its coordinates, in one pass:
 // the sum is non-finite if any coordinate is (or the coordinates are absurdly large).
@@ -225,11 +215,16 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   Box ba, bb;
   double sum;  // finite unless some coordinate is (of the given boxes only, when they are given)
   if (given_a != nullptr) {
-    ba = swapped ? *given_b : *given_a;
-    bb = swapped ? *given_a : *given_b;
+    const Box box_a = *given_a, box_b = *given_b;
+    ba = swapped ? box_b : box_a;
+    bb = swapped ? box_a : box_b;
     sum = (ba.lo + ba.hi + bb.lo + bb.hi).sum();
   } else {
-    sum = box_and_sum(a, ba) + box_and_sum(b, bb);
+    // (the boxes of the arguments as given, then swapped: the loads do not wait for the order)
+    Box box_a, box_b;
+    sum = box_and_sum(a_in, box_a) + box_and_sum(b_in, box_b);
+    ba = swapped ? box_b : box_a;
+    bb = swapped ? box_a : box_b;
   }
   const double size = std::max(ba.extent(), bb.extent());
   if (!std::isfinite(sum) || !(size >= 1e-150 && size <= 1e150)) {
@@ -249,13 +244,34 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // the skip test's margin: twice the largest on-the-line tolerance an edge can have (|e_x| + |e_y|
   // is at most 2·size), one value for the pair, so that the threshold waits for no edge's tolerance
   const double skip_margin = 4 * tol * size;
+  // Each line from its edge's start and end: s = start, v = (−e_y, e_x) for e = end − start,
+  // tol = tol·(|e_x| + |e_y|), skip_above = v·s + skip_margin.
+#if defined(__SSE2__)
+  // The same arithmetic, packed: v is one swap and one sign flip, and the sums |e_x| + |e_y| and
+  // v_x s_x + v_y s_y are one addition, scaled and shifted together into (tol, skip_above) (GCC 12
+  // assembles v from two halves and adds each sum on its own: 26 more instructions a face/6 pair).
+  static_assert(offsetof(Line, skip_above) == offsetof(Line, tol) + sizeof(double) && offsetof(Line, tol) % 16 == 0);
+  const __m128d sign_y = _mm_set_pd(0.0, -0.0), abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+  const __m128d scale = _mm_set_pd(1.0, tol), shift = _mm_set_pd(skip_margin, 0.0);
   const auto set_line = [&](Line& l, const Vec2& start, const Vec2& end) {
     const Vec2 e = end - start;
     l.s = start;
-    store_left_normal(e, l.v);
+    const __m128d ep = _mm_load_pd(e.data());  // (Vec2 is 16-byte aligned)
+    _mm_store_pd(l.v.data(), _mm_xor_pd(_mm_shuffle_pd(ep, ep, 1), sign_y));
+    const __m128d abs_e = _mm_and_pd(ep, abs_mask);
+    const __m128d vs = _mm_mul_pd(_mm_load_pd(l.v.data()), _mm_load_pd(start.data()));
+    const __m128d sums = _mm_add_pd(_mm_unpacklo_pd(abs_e, vs), _mm_unpackhi_pd(abs_e, vs));
+    _mm_store_pd(&l.tol, _mm_add_pd(_mm_mul_pd(sums, scale), shift));
+  };
+#else
+  const auto set_line = [&](Line& l, const Vec2& start, const Vec2& end) {
+    const Vec2 e = end - start;
+    l.s = start;
+    l.v = Vec2(-e.y(), e.x());
     l.tol = tol * (std::abs(e.x()) + std::abs(e.y()));
     l.skip_above = l.v.dot(l.s) + skip_margin;
   };
+#endif
   {
     const Vec2* q = b.data();
     const Vec2 s0 = q[0] - o;
