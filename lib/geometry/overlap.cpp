@@ -158,7 +158,7 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
       ++inside;
       emit(pc, oc);
       if (next_out) crossing(owner_b);
-    } else if (dc >= -tol) {  // on the line: keep it; the edge follows b if the next is outside
+    } else if (dc >= -tol) [[unlikely]] {  // on the line: keep it; the edge follows b if the next is outside
       const bool next_on = dn <= tol && !next_out;  // then this edge lies on the line
       collinear = collinear || next_on;
       emit(pc, next_out ? owner_b : next_on && oc == owner_a ? owner_both : oc);
@@ -208,7 +208,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   const std::span<const Vec2> a = swapped ? b_in : a_in, b = swapped ? a_in : b_in;
   if constexpr (WithRegion) region->clear();
   const std::size_t n = a.size(), m = b.size();
-  if (n < 3 || m < 3 || n > cap || m > cap) {
+  if (n < 3 || m < 3 || n > cap || m > cap) [[unlikely]] {
     r.flags = bit(OverlapFlag::bad_input);
     return r;
   }
@@ -227,7 +227,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     bb = swapped ? box_a : box_b;
   }
   const double size = std::max(ba.extent(), bb.extent());
-  if (!std::isfinite(sum) || !(size >= 1e-150 && size <= 1e150)) {
+  if (!std::isfinite(sum) || !(size >= 1e-150 && size <= 1e150)) [[unlikely]] {
     r.flags = bit(OverlapFlag::bad_input);
     return r;
   }
@@ -326,7 +326,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // nothing was cut, *next is *cur with its edges on the line marked as shared.
   const auto settle = [&](const Line& l) {
     collinear = collinear || on_line;
-    if (n_in == 0 && n_out > 0) {
+    if (n_in == 0 && n_out > 0) [[unlikely]] {
       Vec2 mean;
       if (!common_points(*cur, l, mean)) return false;  // all strictly outside: a separating axis
       r.centroid = mean + o;  // touching: report the common points' mean
@@ -334,7 +334,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
       if (collinear) r.flags |= bit(OverlapFlag::collinear);
       return false;
     }
-    if (next->n > ring_cap) {  // more than convex input can make
+    if (next->n > ring_cap) [[unlikely]] {  // more than convex input can make
       r.flags = bit(OverlapFlag::bad_input);
       return false;
     }
@@ -342,7 +342,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     return true;
   };
   clip(PolygonSource{a, o}, lines[first], *next, on_line, n_in, n_out);
-  if (n_in == 0 && n_out > 0) {  // apart or touching: settle() looks for a's common points
+  if (n_in == 0 && n_out > 0) [[unlikely]] {  // apart or touching: settle() looks for a's common points
     for (std::size_t i = 0; i < n; ++i) r0.p[i] = a[i] - o;
     r0.n = static_cast<int>(n);
   }
@@ -409,7 +409,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   if (r.n_crossings > 2) r.flags |= bit(OverlapFlag::multiple_crossings);
   r.line = swapped ? Vec2(-s) : s;
   r.length = length;
-  if (!(0.5 * a2 > tol * size)) {
+  if (!(0.5 * a2 > tol * size)) [[unlikely]] {
     Vec2 mean = Vec2::Zero();
     for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) mean += cur->p[k] - p0;
     r.centroid = mean / static_cast<double>(k_n) + p0 + o;
