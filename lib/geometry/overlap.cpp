@@ -26,6 +26,9 @@ constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::ui
 // the bounding box of the vertices, for the skip test.
 constexpr unsigned char owner_b = 0, owner_a = 1, owner_both = 2;
 
+// What a clip saw (bits of its result): a vertex inside, one outside, an edge on the line.
+constexpr unsigned seen_inside = 1, seen_outside = 2, seen_on_line = 4;
+
 // Room for one clip of a full ring (a clip at most doubles the count) and a copy of vertex 0 after
 // the last one (p[n] = p[0]; on_a[n] is read but never used), so that the loops over the edges
 // need no wrap-around; compute() refuses a ring above ring_cap vertices, which only non-convex
@@ -118,7 +121,7 @@ bool common_points(const Ring& r, const Line& l, Vec2& mean) noexcept {
 // is outside, `out` is `in` with its edges on the line marked as shared; when none is inside, `in`
 // is untouched and the caller handles the pair as separated or touching.
 template <class Source>
-void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in, int& n_out) noexcept {
+unsigned clip(const Source& in, const Line& l, Ring& out) noexcept {
   // the output, written through pointers (a 16-byte stride is no addressing mode), and its
   // bounding box (for the skip test of the next edge)
   Vec2* out_p = out.p.data();
@@ -147,7 +150,7 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
   Vec2 pc = p0;
   double dc = d0;
   unsigned char oc = o0;
-  int inside = 0, outside = 0;
+  unsigned seen = 0;
   const auto step = [&](Vec2 pn, double dn, unsigned char on) {
     const bool next_out = dn < -tol;
     const auto crossing = [&](unsigned char on_a) {
@@ -155,15 +158,15 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
       emit(pc + t * (pn - pc), on_a);
     };
     if (dc > tol) {  // inside: keep it; leaving? add the crossing, from which the edge follows b
-      ++inside;
+      seen |= seen_inside;
       emit(pc, oc);
       if (next_out) crossing(owner_b);
     } else if (dc >= -tol) [[unlikely]] {  // on the line: keep it; the edge follows b if the next is outside
       const bool next_on = dn <= tol && !next_out;  // then this edge lies on the line
-      collinear = collinear || next_on;
+      seen |= next_on ? seen_on_line : 0U;
       emit(pc, next_out ? owner_b : next_on && oc == owner_a ? owner_both : oc);
     } else {
-      ++outside;
+      seen |= seen_outside;
       if (dn > tol) crossing(oc);  // outside, next inside: the crossing, continuing along the old edge
     }
     pc = pn;
@@ -181,8 +184,7 @@ void clip(const Source& in, const Line& l, Ring& out, bool& collinear, int& n_in
   *out_on_a = out.on_a[0];
   out.lo = lo;
   out.hi = hi;
-  n_in = inside;
-  n_out = outside;
+  return seen;
 }
 
 // True when p comes before q in the lexicographic order of their coordinates: the canonical order
@@ -319,14 +321,13 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   Ring* cur = &r0;
   Ring* next = &r1;
   bool collinear = false;
-  int n_in = 0, n_out = 0;
-  bool on_line = false;
+  unsigned seen = 0;
   // After clipping *cur by l into *next (on_line: an edge of the ring lies on l): false when the
   // result is final (apart, touching or bad input), else the ring to go on with is *cur. When
   // nothing was cut, *next is *cur with its edges on the line marked as shared.
   const auto settle = [&](const Line& l) {
-    collinear = collinear || on_line;
-    if (n_in == 0 && n_out > 0) [[unlikely]] {
+    collinear = collinear || (seen & seen_on_line) != 0;
+    if ((seen & (seen_inside | seen_outside)) == seen_outside) [[unlikely]] {
       Vec2 mean;
       if (!common_points(*cur, l, mean)) return false;  // all strictly outside: a separating axis
       r.centroid = mean + o;  // touching: report the common points' mean
@@ -341,8 +342,8 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     std::swap(cur, next);
     return true;
   };
-  clip(PolygonSource{a, o}, lines[first], *next, on_line, n_in, n_out);
-  if (n_in == 0 && n_out > 0) [[unlikely]] {  // apart or touching: settle() looks for a's common points
+  seen = clip(PolygonSource{a, o}, lines[first], *next);
+  if ((seen & (seen_inside | seen_outside)) == seen_outside) [[unlikely]] {  // apart or touching: settle() looks for a's common points
     for (std::size_t i = 0; i < n; ++i) r0.p[i] = a[i] - o;
     r0.n = static_cast<int>(n);
   }
@@ -351,8 +352,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   const auto cut = [&](std::size_t j) {
     const Line& l = lines[j];
     if (box_inside(l, *cur)) return true;
-    on_line = false;
-    clip(*cur, l, *next, on_line, n_in, n_out);
+    seen = clip(*cur, l, *next);
     return settle(l);
   };
   for (std::size_t j = first + 1; j < m; ++j) {
