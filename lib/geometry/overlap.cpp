@@ -117,9 +117,11 @@ bool common_points(const Ring& r, const Line& l, Vec2& mean) noexcept {
 }
 
 // Clips `in` by b's side of a line into `out` (at most 2·in.n vertices), computing the vertices'
-// distances on the way, and counts the vertices inside (d > tol) and outside (d < −tol). When none
-// is outside, `out` is `in` with its edges on the line marked as shared; when none is inside, `in`
-// is untouched and the caller handles the pair as separated or touching.
+// distances on the way, and returns what it saw: seen_inside (some d > tol), seen_outside (some
+// d < −tol), seen_on_line (an edge on the line). When nothing is outside, `out` is `in` with its
+// edges on the line marked as shared; when nothing is inside, `in` is untouched and the caller
+// handles the pair as separated or touching. (One result in a register: counts and a flag through
+// references cost 22 instructions a face/6 pair in stores, reloads and registers to save.)
 template <class Source>
 unsigned clip(const Source& in, const Line& l, Ring& out) noexcept {
   // the output, written through pointers (a 16-byte stride is no addressing mode), and its
