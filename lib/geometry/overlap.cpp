@@ -20,11 +20,12 @@ constexpr std::uint32_t bit(OverlapFlag f) noexcept { return static_cast<std::ui
 
 // The polygon being clipped, in coordinates relative to a local origin, each vertex one packed
 // (x, y) pair, so that its distance, crossing point and box update are one vector operation each.
-// on_a[k] tells on whose boundary the edge from vertex k to vertex k + 1 lies: a's (1), an edge
-// line of b (0), or both (shared: an edge of a on an edge line of b, the two interiors on the same
-// side). A vertex where the owner changes from a to b is a P_out, from b to a a P_in. lo, hi:
-// the bounding box of the vertices, for the skip test.
-constexpr unsigned char owner_b = 0, owner_a = 1, owner_both = 2;
+// on_a[k] tells on whose boundary the edge from vertex k to vertex k + 1 lies: a's (2), an edge
+// line of b (0), or both (1; shared: an edge of a on an edge line of b, the two interiors on the
+// same side). A vertex where the owner changes from a to b is a P_out, from b to a a P_in; the
+// codes are ordered as the owners' weights in S (b 0, shared ½, a 1), so that a change to a
+// smaller code is an exit. lo, hi: the bounding box of the vertices, for the skip test.
+constexpr unsigned char owner_b = 0, owner_both = 1, owner_a = 2;
 
 // What a clip saw (bits of its result): a vertex inside, one outside, an edge on the line.
 constexpr unsigned seen_inside = 1, seen_outside = 2, seen_on_line = 4;
@@ -371,7 +372,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // faster: the square root of |S| and the divisions at the end are off the critical path).
   const int k_n = cur->n;
   const Vec2 p0 = cur->p[0];
-  constexpr std::array<double, 3> weight{0.0, 1.0, 0.5};
+  constexpr std::array<double, 3> weight{0.0, 0.5, 1.0};  // by owner code
   Vec2 s = Vec2::Zero();
   unsigned char before = cur->on_a[static_cast<std::size_t>(k_n - 1)];
   // bit k set: some edge has owner k (an owner either owns every edge or begins a run after a
@@ -388,7 +389,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
       const double dw = weight[before] - weight[now];
       s += dw * p;
       // at most one crossing per vertex, and the ring has at most ring_cap = max_crossings vertices
-      r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, (dw > 0) != swapped};
+      r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, (before > now) != swapped};
     }
     before = now;
   }
