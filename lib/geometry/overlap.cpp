@@ -30,6 +30,11 @@ constexpr unsigned char owner_b = 0, owner_both = 1, owner_a = 2;
 // What a clip saw (bits of its result): a vertex inside, one outside, an edge on the line.
 constexpr unsigned seen_inside = 1, seen_outside = 2, seen_on_line = 4;
 
+// True when a clip left nothing inside and something outside: the pair is apart or touching.
+constexpr bool apart_or_touching(unsigned seen) noexcept {
+  return (seen & (seen_inside | seen_outside)) == seen_outside;
+}
+
 // Room for one clip of a full ring (a clip at most doubles the count) and a copy of vertex 0 after
 // the last one (p[n] = p[0]; on_a[n] is read but never used), so that the loops over the edges
 // need no wrap-around; compute() refuses a ring above ring_cap vertices, which only non-convex
@@ -164,7 +169,7 @@ unsigned clip(const Source& in, const Line& l, Ring& out) noexcept {
       seen |= seen_inside;
       emit(pc, oc);
       if (next_out) crossing(owner_b);
-    } else if (dc >= -tol) [[unlikely]] {  // on the line: keep it; the edge follows b if the next is outside
+    } else if (dc >= -tol) [[unlikely]] {  // on the line: keep it; the edge follows b if next is out
       const bool next_on = dn <= tol && !next_out;  // then this edge lies on the line
       seen |= next_on ? seen_on_line : 0U;
       emit(pc, next_out ? owner_b : next_on && oc == owner_a ? owner_both : oc);
@@ -255,8 +260,10 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // The same arithmetic, packed: v is one swap and one sign flip, and the sums |e_x| + |e_y| and
   // v_x s_x + v_y s_y are one addition, scaled and shifted together into (tol, skip_above) (GCC 12
   // assembles v from two halves and adds each sum on its own: 26 more instructions a face/6 pair).
-  static_assert(offsetof(Line, skip_above) == offsetof(Line, tol) + sizeof(double) && offsetof(Line, tol) % 16 == 0);
-  const __m128d sign_y = _mm_set_pd(0.0, -0.0), abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+  static_assert(offsetof(Line, skip_above) == offsetof(Line, tol) + sizeof(double) &&
+                offsetof(Line, tol) % 16 == 0);
+  const __m128d sign_y = _mm_set_pd(0.0, -0.0);
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
   const __m128d scale = _mm_set_pd(1.0, tol), shift = _mm_set_pd(skip_margin, 0.0);
   const auto set_line = [&](Line& l, const Vec2& start, const Vec2& end) {
     const Vec2 e = end - start;
@@ -325,12 +332,12 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   Ring* next = &r1;
   bool collinear = false;
   unsigned seen = 0;
-  // After clipping *cur by l into *next (on_line: an edge of the ring lies on l): false when the
-  // result is final (apart, touching or bad input), else the ring to go on with is *cur. When
-  // nothing was cut, *next is *cur with its edges on the line marked as shared.
+  // After clipping *cur by l into *next (seen: what the clip saw): false when the result is final
+  // (apart, touching or bad input), else the ring to go on with is *cur. When nothing was cut,
+  // *next is *cur with its edges on the line marked as shared.
   const auto settle = [&](const Line& l) {
     collinear = collinear || (seen & seen_on_line) != 0;
-    if ((seen & (seen_inside | seen_outside)) == seen_outside) [[unlikely]] {
+    if (apart_or_touching(seen)) [[unlikely]] {
       Vec2 mean;
       if (!common_points(*cur, l, mean)) return false;  // all strictly outside: a separating axis
       r.centroid = mean + o;  // touching: report the common points' mean
@@ -346,7 +353,7 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     return true;
   };
   seen = clip(PolygonSource{a, o}, lines[first], *next);
-  if ((seen & (seen_inside | seen_outside)) == seen_outside) [[unlikely]] {  // apart or touching: settle() looks for a's common points
+  if (apart_or_touching(seen)) [[unlikely]] {  // settle() looks for a's common points in r0
     for (std::size_t i = 0; i < n; ++i) r0.p[i] = a[i] - o;
     r0.n = static_cast<int>(n);
   }
@@ -407,7 +414,9 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     p = q;
   }
   if constexpr (WithRegion) {  // (each vertex rounded as (p − p0) + p0 + o, as before)
-    for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) region->push_back(cur->p[k] - p0 + p0 + o);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) {
+      region->push_back(cur->p[k] - p0 + p0 + o);
+    }
   }
   if (r.n_crossings > 2) r.flags |= bit(OverlapFlag::multiple_crossings);
   r.line = swapped ? Vec2(-s) : s;
