@@ -269,9 +269,10 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     const Vec2 e = end - start;
     l.s = start;
     const __m128d ep = _mm_load_pd(e.data());  // (Vec2 is 16-byte aligned)
-    _mm_store_pd(l.v.data(), _mm_xor_pd(_mm_shuffle_pd(ep, ep, 1), sign_y));
+    const __m128d v = _mm_xor_pd(_mm_shuffle_pd(ep, ep, 1), sign_y);
+    _mm_store_pd(l.v.data(), v);
     const __m128d abs_e = _mm_and_pd(ep, abs_mask);
-    const __m128d vs = _mm_mul_pd(_mm_load_pd(l.v.data()), _mm_load_pd(start.data()));
+    const __m128d vs = _mm_mul_pd(v, _mm_load_pd(start.data()));
     const __m128d sums = _mm_add_pd(_mm_unpacklo_pd(abs_e, vs), _mm_unpackhi_pd(abs_e, vs));
     _mm_store_pd(&l.tol, _mm_add_pd(_mm_mul_pd(sums, scale), shift));
   };
