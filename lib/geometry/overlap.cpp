@@ -82,13 +82,13 @@ inline double box_and_sum(std::span<const Vec2> p, Box& box) noexcept {
   std::size_t k = 2;
   for (; k + 1 < p.size(); k += 2) {
     sum += p[k] + p[k + 1];
-    lo = lo.cwiseMin(p[k].cwiseMin(p[k + 1]));
-    hi = hi.cwiseMax(p[k].cwiseMax(p[k + 1]));
+    lo = p[k].cwiseMin(p[k + 1]).cwiseMin(lo);  // (lo last: updated in place, as in clip())
+    hi = p[k].cwiseMax(p[k + 1]).cwiseMax(hi);
   }
   if (k < p.size()) {
     sum += p[k];
-    lo = lo.cwiseMin(p[k]);
-    hi = hi.cwiseMax(p[k]);
+    lo = p[k].cwiseMin(lo);
+    hi = p[k].cwiseMax(hi);
   }
   box.lo = lo;
   box.hi = hi;
@@ -138,8 +138,12 @@ unsigned clip(const Source& in, const Line& l, Ring& out) noexcept {
   const auto emit = [&](Vec2 p, unsigned char on_a) {
     *out_p++ = p;
     *out_on_a++ = on_a;
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+    // (p first: Eigen's min(x, y) is minpd with y as destination, so this updates lo in place;
+    // lo.cwiseMin(p) costs two register copies more, 32 instructions a face/6 pair. The order
+    // only matters for NaN, which cannot get here, and for ±0, which the skip test, the box's only
+    // reader, cannot tell apart.)
+    lo = p.cwiseMin(lo);
+    hi = p.cwiseMax(hi);
   };
   const double tol = l.tol;
   // (loaded through a Map: a plain copy made GCC 12 pass both through the stack, on the path to
@@ -315,15 +319,19 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
     best = better ? d : best;
   }
   {
+    const std::size_t before = first == 0 ? m - 1 : first - 1;
     const Line& l1 = lines[first];
-    const Line& l0 = lines[first == 0 ? m - 1 : first - 1];
+    const Line& l0 = lines[before];
     const double s1 = -l1.v.dot(u), s0 = -l0.v.dot(u);  // cross(u, e), rounded as e_y u_x − e_x u_y
     // cos² = s²/|e|² with the sign of s: take the edge into the support vertex when it faces u more
     // (or as much, and comes first: ties go to the lower index)
     const double c0 = s0 * std::abs(s0) * l1.v.squaredNorm(), c1 = s1 * std::abs(s1) * l0.v.squaredNorm();
-    if (c0 > c1 || (c0 == c1 && s0 > 0 && first != 0)) {
-      first = first == 0 ? m - 1 : first - 1;
-    }
+    const bool take_before = c0 > c1 || (c0 == c1 && s0 > 0 && first != 0);
+    // (a mask, not a branch: which edge wins is random from pair to pair; as a branch it cost
+    // face/6 68 ns in one build and 84 in another that differed only in code layout, by whether
+    // the predictor learnt the benchmark's repeating pairs)
+    const std::size_t mask = std::size_t{0} - static_cast<std::size_t>(take_before);
+    first = (before & mask) | (first & ~mask);
   }
   // Clip a by the half-planes of b's edges, the facing one first (straight from a's vertices). An
   // edge with the ring strictly outside is a separating axis; one with the ring outside or on it
@@ -380,12 +388,13 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   // faster: the square root of |S| and the divisions at the end are off the critical path).
   const int k_n = cur->n;
   const Vec2 p0 = cur->p[0];
-  constexpr std::array<double, 3> weight{0.0, 0.5, 1.0};  // by owner code
+  static constexpr std::array<double, 3> weight{0.0, 0.5, 1.0};  // by owner code
   Vec2 s = Vec2::Zero();
   unsigned char before = cur->on_a[static_cast<std::size_t>(k_n - 1)];
   // bit k set: some edge has owner k (an owner either owns every edge or begins a run after a
   // change of owner, so the last edge's owner and each change's new owner are all of them)
   unsigned owners = 1U << before;
+  std::size_t crossings = 0;  // (a local count: r's would be reloaded after each crossing's store)
   for (std::size_t k = 0; k < static_cast<std::size_t>(k_n); ++k) {
     // S = Σ over a's edges of the edge vector (+ half of each shared edge) = Σ_k (w_{k−1} − w_k) p_k
     // with weights w = 0, 1, ½ for b, a, shared: the chains' Σ (P_out − P_in), antisymmetric even
@@ -397,10 +406,11 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
       const double dw = weight[before] - weight[now];
       s += dw * p;
       // at most one crossing per vertex, and the ring has at most ring_cap = max_crossings vertices
-      r.crossings[static_cast<std::size_t>(r.n_crossings++)] = {p + p0 + o, (before > now) != swapped};
+      r.crossings[crossings++] = {p + p0 + o, (before > now) != swapped};
     }
     before = now;
   }
+  r.n_crossings = static_cast<int>(crossings);
   const double length = s.norm();
   double a2 = 0;
   Vec2 mom = Vec2::Zero();
@@ -409,7 +419,8 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   Vec2 p = cur->p[1] - p0;
   for (int k = 1; k + 1 < k_n; ++k) {
     const Vec2 q = cur->p[static_cast<std::size_t>(k) + 1] - p0;
-    const double c = cross(p, q);
+    const Vec2 pq = p.cwiseProduct(q.reverse());  // cross(p, q) from the packed (p_x q_y, p_y q_x)
+    const double c = pq.x() - pq.y();
     a2 += c;
     mom += c * (p + q);
     p = q;
