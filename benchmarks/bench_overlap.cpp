@@ -1,6 +1,8 @@
 // overlap() against Boost.Geometry (intersection polygon, and the boundary crossing points) for
 // 4, 6 and 8 vertices, face-to-face and random contacts. Each benchmark cycles through 1024
-// pre-built overlapping pairs so that branch prediction cannot learn one configuration.
+// pre-built overlapping pairs, so that no one configuration is timed alone. The branch predictor
+// of this machine learns the whole cycle, as it learns a simulation's contacts, which come in the
+// same order step after step; bm_overlap_unlearnt takes the same pairs in an order it cannot learn.
 #define BOOST_GEOMETRY_NO_ROBUSTNESS
 #include "../tests/geometry/pairs.hpp"
 
@@ -12,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace {
@@ -49,6 +52,21 @@ void bm_overlap(benchmark::State& state, bool face) {
   std::size_t k = 0;
   for (auto _ : state) {
     const Pair& p = pairs[k++ & 1023U];
+    benchmark::DoNotOptimize(gouge::geometry::overlap(p.a, p.b));
+  }
+}
+
+// The same pairs in a pseudo-random order of 2^20 draws, which the branch predictor cannot learn:
+// what a call costs when its branches are new (plus some cache misses, as the pairs no longer come
+// in order).
+void bm_overlap_unlearnt(benchmark::State& state, bool face) {
+  const auto pairs = make_pairs(static_cast<int>(state.range(0)), face);
+  std::vector<std::uint16_t> order(std::size_t{1} << 20);
+  std::mt19937_64 rng(2026);
+  for (std::uint16_t& i : order) i = static_cast<std::uint16_t>(rng() & 1023U);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Pair& p = pairs[order[k++ & (order.size() - 1)]];
     benchmark::DoNotOptimize(gouge::geometry::overlap(p.a, p.b));
   }
 }
@@ -174,6 +192,8 @@ void bm_boost_crossings(benchmark::State& state, bool face) {
 
 BENCHMARK_CAPTURE(bm_overlap, face, true)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_overlap, random, false)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_overlap_unlearnt, face, true)->Arg(4)->Arg(6)->Arg(8);
+BENCHMARK_CAPTURE(bm_overlap_unlearnt, random, false)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_overlap_boxes, face, true)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_overlap_boxes, random, false)->Arg(4)->Arg(6)->Arg(8);
 BENCHMARK_CAPTURE(bm_plain_clip, face, true)->Arg(4)->Arg(6)->Arg(8);
