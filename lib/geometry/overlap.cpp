@@ -82,7 +82,9 @@ inline double box_and_sum(std::span<const Vec2> p, Box& box) noexcept {
   std::size_t k = 2;
   for (; k + 1 < p.size(); k += 2) {
     sum += p[k] + p[k + 1];
-    lo = p[k].cwiseMin(p[k + 1]).cwiseMin(lo);  // (lo last: updated in place, as in clip())
+    // (lo last, so that it is updated in place, as in clip(); the order matters only on a tie of +0
+    // and −0, whichever zero is kept)
+    lo = p[k].cwiseMin(p[k + 1]).cwiseMin(lo);
     hi = p[k].cwiseMax(p[k + 1]).cwiseMax(hi);
   }
   if (k < p.size()) {
