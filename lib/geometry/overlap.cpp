@@ -421,7 +421,9 @@ Overlap compute(std::span<const Vec2> a_in, std::span<const Vec2> b_in, OverlapR
   Vec2 p = cur->p[1] - p0;
   for (int k = 1; k + 1 < k_n; ++k) {
     const Vec2 q = cur->p[static_cast<std::size_t>(k) + 1] - p0;
-    const Vec2 pq = p.cwiseProduct(q.reverse());  // cross(p, q) from the packed (p_x q_y, p_y q_x)
+    // cross(p, q), the same bits, from the packed (p_x q_y, p_y q_x): calling cross() here measured
+    // 2 % slower a face/6 pair (session 8's A/B driver, docs/performance.md)
+    const Vec2 pq = p.cwiseProduct(q.reverse());
     const double c = pq.x() - pq.y();
     a2 += c;
     mom += c * (p + q);
