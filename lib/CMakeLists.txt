@@ -1,8 +1,9 @@
 # gouge::core — geometry, samples, contact, neighbour lists, integrators, boundaries, simulation, I/O.
 # gouge::stats — avalanche statistics; links only the standard library, Eigen and fmt.
+# gouge::experiment — the shear experiment as a library; links gouge::core and gouge::stats.
 configure_file("${PROJECT_SOURCE_DIR}/cmake/version.hpp.in" "${PROJECT_BINARY_DIR}/include/gouge/version.hpp" @ONLY)
 
-foreach(target IN ITEMS gouge_core gouge_stats)
+foreach(target IN ITEMS gouge_core gouge_stats gouge_experiment)
   add_library(${target})
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_include_directories(${target} PUBLIC
@@ -14,14 +15,17 @@ foreach(target IN ITEMS gouge_core gouge_stats)
 endforeach()
 set_target_properties(gouge_core PROPERTIES EXPORT_NAME core)
 set_target_properties(gouge_stats PROPERTIES EXPORT_NAME stats)
+set_target_properties(gouge_experiment PROPERTIES EXPORT_NAME experiment)
 target_link_libraries(gouge_core PUBLIC Boost::headers)
 add_library(gouge::core ALIAS gouge_core)
 add_library(gouge::stats ALIAS gouge_stats)
+add_library(gouge::experiment ALIAS gouge_experiment)
 
 # Each module lists its own sources (target_sources) in its folder.
-foreach(module IN ITEMS geometry sample io sim)
+foreach(module IN ITEMS geometry sample neighbor io sim)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()
 endforeach()
 add_subdirectory(stats)
+add_subdirectory(experiment)

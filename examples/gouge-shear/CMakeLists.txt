@@ -1,7 +1,6 @@
-# gouge-shear: one shear experiment (DESIGN.md §2; docs/shear.md).
-find_package(CLI11 CONFIG REQUIRED)
-add_executable(gouge-shear main.cpp experiment.cpp frame.cpp)
-target_link_libraries(gouge-shear PRIVATE gouge::core gouge::stats CLI11::CLI11 gouge_warnings)
+# gouge-shear: one shear experiment with the paper's law (DESIGN.md §2; docs/shear.md).
+add_executable(gouge-shear main.cpp)
+target_link_libraries(gouge-shear PRIVATE gouge::experiment gouge_warnings)
 if(GOUGE_INSTALL)
   install(TARGETS gouge-shear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -18,46 +18,6 @@ namespace {
 std::string errno_text() { return std::generic_category().message(errno); }
 }  // namespace
 
-std::vector<Column> timeseries_columns() {
-    return {
-        {"time", "s", "simulated time t"},
-        {"strain", "-", "shear strain gamma = D_x / h"},
-        {"kinetic_energy", "J", "kinetic energy K of the bulk particles (translation + rotation)"},
-        {"k0", "J", "reference level K0 of the avalanche threshold"},
-        {"shear_force", "N", "F_s: mean over the two walls of the horizontal force of the bulk on the wall"},
-        {"normal_force", "N", "F_n: mean over the two walls of the vertical force of the bulk on the wall"},
-        {"stored_energy", "J", "E_s = 1/2 sum (k_n delta^2 + k_t xi^2) over contacts"},
-        {"sliding_fraction", "-", "n_s: fraction of contacts at the Coulomb limit"},
-        {"step", "-", "step number"},
-        {"rotational_energy", "J", "rotational part of K"},
-        {"shear_force_bottom", "N", "F_s on the bottom wall"},
-        {"shear_force_top", "N", "F_s on the top wall"},
-        {"normal_force_bottom", "N", "F_n on the bottom wall"},
-        {"normal_force_top", "N", "F_n on the top wall"},
-        {"friction_ratio", "-", "F_s / F_n"},
-        {"shear_stress", "N/m", "tau = F_s / L_x"},
-        {"normal_stress", "N/m", "sigma = F_n / L_x"},
-        {"coordination", "-", "contacts per bulk particle (2 N_c / N)"},
-        {"contacts", "-", "number of contacts"},
-    };
-}
-
-std::vector<Column> event_columns() {
-    return {
-        {"start_time", "s", "time when K rose above the threshold"},
-        {"end_time", "s", "time when K fell back below it (after merging short gaps)"},
-        {"start_strain", "-", "strain at start_time"},
-        {"duration", "s", "end_time - start_time"},
-        {"released_energy", "J", "E_r = sum of K shear_rate dt over the samples of the event"},
-        {"peak_kinetic_energy", "J", "largest K during the event"},
-        {"end_strain", "-", "strain at end_time"},
-        {"stress_drop", "N/m", "shear stress at start minus at end"},
-        {"stored_energy_drop", "J", "E_s at start minus at end"},
-        {"sliding_fraction_before", "-", "n_s on the sample before the start"},
-        {"samples", "-", "number of time-series samples in the event"},
-    };
-}
-
 std::string csv_header(std::span<const Column> columns) {
     std::string names;
     std::string units = "# ";

@@ -1,1 +1,1 @@
-target_sources(gouge_core PRIVATE verlet_list.cpp simulation.cpp)
+target_sources(gouge_core PRIVATE simulation.cpp)

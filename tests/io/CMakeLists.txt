@@ -1,13 +1,13 @@
 find_package(nlohmann_json REQUIRED)
 
-# Two translation units: configuration, and everything that writes files.
+# Everything that writes files.
 gouge_add_test(gouge_io_tests
-  SOURCES test_config.cpp test_output.cpp
-  LIBS gouge::core nlohmann_json::nlohmann_json)
+  SOURCES test_output.cpp
+  LIBS gouge::experiment nlohmann_json::nlohmann_json)
 
 # Writes sample VTK, CSV and .pvd files with known contents, for the Python checks below.
 add_executable(gouge_io_fixture fixture.cpp)
-target_link_libraries(gouge_io_fixture PRIVATE gouge::core gouge_warnings)
+target_link_libraries(gouge_io_fixture PRIVATE gouge::experiment gouge_warnings)
 
 # The .vtp files load with VTK's own reader (Debian python3-vtk9) and hold the values written.
 add_test(NAME io:vtk_reader

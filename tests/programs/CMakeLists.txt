@@ -1,7 +1,7 @@
 # End-to-end tests of the programs (gouge-shear): they run the built executables.
 if(TARGET gouge-shear)
   find_package(nlohmann_json REQUIRED)
-  gouge_add_test(test_gouge_shear SOURCES test_gouge_shear.cpp LIBS gouge::core gouge::stats nlohmann_json::nlohmann_json COST 20)
+  gouge_add_test(test_gouge_shear SOURCES test_gouge_shear.cpp LIBS gouge::experiment nlohmann_json::nlohmann_json COST 20)
   target_compile_definitions(test_gouge_shear PRIVATE GOUGE_SHEAR_EXE="$<TARGET_FILE:gouge-shear>")
   add_dependencies(test_gouge_shear gouge-shear)
   # The .vtp snapshots of a short run load with VTK's own reader (Debian python3-vtk9).

@@ -9,7 +9,10 @@
 /// otherwise:        slide, f_t = μ|f_n| sign(f_t*), ξ held (it may only shrink)
 /// See docs/model.md for the choices.
 
+#include <gouge/contact/composed_law.hpp>
 #include <gouge/contact/law.hpp>
+
+#include <cstdint>
 
 #include <cmath>
 #include <numbers>
@@ -52,13 +55,17 @@ struct LinearSpringDashpotNormal {
   [[nodiscard]] double energy(const ContactInput& in) const noexcept {
     return 0.5 * kn * in.delta * in.delta;
   }
+  /// k_n and ν_n.
+  [[nodiscard]] StiffnessBound stiffness_bound() const noexcept { return {kn, nu_n, true}; }
 };
 
 /// Tangential part: spring ξ with a dashpot and the Coulomb limit μ|f_n|; ξ held while sliding.
+/// Contacts with a wall particle use mu_wall when it is set (≥ 0), else mu.
 struct CoulombSpringDashpotTangential {
   double kt = 400.0 / 3.0;  ///< tangential stiffness k_t (N/m per m)
   double nu_t = 0.0;        ///< tangential viscous rate ν_t (1/s)
   double mu = 0.5;          ///< friction coefficient μ
+  double mu_wall = -1.0;    ///< μ of contacts with a wall particle; < 0: the same as mu
 
   /// Per-contact state: the spring elongation along t.
   struct History {
@@ -75,63 +82,66 @@ struct CoulombSpringDashpotTangential {
   [[nodiscard]] Result force(const ContactInput& in, double fn, const History& h) const noexcept {
     const double xi_trial = h.xi + in.vt * in.dt;
     const double ft_trial = -kt * xi_trial - in.m_eff * nu_t * in.vt;
-    const double limit = mu * std::abs(fn);
+    const double limit = (mu_wall >= 0.0 && in.touches_wall() ? mu_wall : mu) * std::abs(fn);
     if (std::abs(ft_trial) <= limit) return {ft_trial, {xi_trial}, false};
     const double xi = std::abs(xi_trial) < std::abs(h.xi) ? xi_trial : h.xi;
     return {std::copysign(limit, ft_trial), {xi}, true};
   }
   /// Elastic energy ½ k_t ξ².
   [[nodiscard]] double energy(const History& h) const noexcept { return 0.5 * kt * h.xi * h.xi; }
-};
-
-/// A law made of a normal part N (force(in) ≤ 0, energy(in)) and a tangential part T
-/// (History, force(in, fn, history) -> {ft, history, sliding}, energy(history)).
-template <class N, class T>
-struct ComposedLaw {
-  using History = typename T::History;  ///< the tangential part's history
-  N normal{};                           ///< normal part
-  T tangential{};                       ///< tangential part
-
-  /// ContactLaw evaluation: normal force, then tangential force limited by it.
-  [[nodiscard]] ContactResult<History> evaluate(const ContactInput& in, const History& h) const noexcept {
-    const double fn = normal.force(in);
-    const auto t = tangential.force(in, fn, h);
-    ContactResult<History> r;
-    r.fn = fn;
-    r.ft = t.ft;
-    r.xi = t.history.xi;
-    r.energy = normal.energy(in) + tangential.energy(t.history);
-    r.sliding = t.sliding;
-    r.history = t.history;
-    return r;
-  }
+  /// ξ.
+  [[nodiscard]] double elongation(const History& h) const noexcept { return h.xi; }
+  /// k_t and ν_t.
+  [[nodiscard]] StiffnessBound stiffness_bound() const noexcept { return {kt, nu_t, true}; }
 };
 
 /// The paper's law.
 using DefaultLaw = ComposedLaw<LinearSpringDashpotNormal, CoulombSpringDashpotTangential>;
 static_assert(ContactLaw<DefaultLaw>);
 
-/// Material constants as a user states them; damping as a restitution or as a rate.
+/// Restitution coefficient ε_n of the paper read literally (its section 2).
+inline constexpr double paper_restitution_n = 0.9875;
+/// ε_t/ε_n of the paper read literally.
+inline constexpr double paper_restitution_t_over_n = 1.0053;
+/// The calibrated default ε_n: the paper's Fig. 4 (a quiet baseline, bursts above K0) appears
+/// with it; docs/calibration.md gives the evidence.
+inline constexpr double calibrated_restitution_n = 0.5;
+
+/// Where the normal damping of the default law comes from.
+enum class Damping : std::uint8_t {
+  calibrated,      ///< ε_n = calibrated_restitution_n
+  paper_literal,   ///< ε_n = paper_restitution_n
+  explicit_value,  ///< ε_n = MaterialParameters::restitution_n as given
+  rate,            ///< ν_n = MaterialParameters::damping_n given directly (1/s)
+};
+
+/// The material of the particles and of the default law: the one parameter model of the
+/// [material] table of an experiment (experiment/config.hpp), with the paper's values.
 struct MaterialParameters {
+  double density = 10.0;          ///< areal density ρ (kg/m²): 1 g/cm²
   double kn = 400.0;              ///< k_n (N/m)
   double kt_over_kn = 1.0 / 3.0;  ///< k_t/k_n
   double friction = 0.5;          ///< μ
-  /// Normal restitution ε_n of the reference pair. Default 0.5: provisional calibration that
-  /// shows the paper's Fig. 4 behaviour (docs/model.md); the paper's literal value is 0.9875.
-  double restitution_n = 0.5;
-  /// ν_n (1/s) given directly; overrides restitution_n when set.
-  std::optional<double> damping_n;
-  /// ε_t/ε_n; when unset ν_t = ν_n k_t/k_n (the paper's 1.0053 is consistent with that).
+  /// μ of contacts with a wall particle; empty: the same as friction.
+  std::optional<double> wall_friction;
+  Damping damping = Damping::calibrated;  ///< where ν_n comes from
+  /// ε_n of the reference pair: the preset's value for calibrated / paper_literal; unused for rate.
+  double restitution_n = calibrated_restitution_n;
+  double damping_n = 0.0;  ///< ν_n (1/s) when damping is rate, else 0
+  /// ε_t/ε_n; empty ("derived"): ν_t = ν_n k_t/k_n, the paper's rule (≈ 1.0053 at ε_n = 0.9875).
   std::optional<double> restitution_t_over_n;
 
   /// The paper's literal numbers: k_n = 400 N/m, k_t/k_n = 1/3, μ = 0.5, ε_n = 0.9875,
   /// ε_t/ε_n = 1.0053.
   [[nodiscard]] static MaterialParameters paper_literal() {
     MaterialParameters p;
-    p.restitution_n = 0.9875;
-    p.restitution_t_over_n = 1.0053;
+    p.damping = Damping::paper_literal;
+    p.restitution_n = paper_restitution_n;
+    p.restitution_t_over_n = paper_restitution_t_over_n;
     return p;
   }
+  /// Field-wise equality.
+  friend bool operator==(const MaterialParameters&, const MaterialParameters&) = default;
 };
 
 /// ν_n and ν_t resolved for a reference pair of effective mass m_eff_ref (kg).
@@ -150,9 +160,9 @@ struct DampingRates {
     throw std::invalid_argument("material.friction must be non-negative, got " + std::to_string(p.friction));
   const double kt = p.kt_over_kn * p.kn;
   double nu_n = 0.0;
-  if (p.damping_n) {
-    if (!(*p.damping_n >= 0.0)) throw std::invalid_argument("material.damping_n must be non-negative");
-    nu_n = *p.damping_n;
+  if (p.damping == Damping::rate) {
+    if (!(p.damping_n >= 0.0)) throw std::invalid_argument("material.damping_n must be non-negative");
+    nu_n = p.damping_n;
   } else {
     if (!(p.restitution_n > 0.0 && p.restitution_n <= 1.0))
       throw std::invalid_argument("material.restitution_n must lie in (0, 1], got " +
@@ -176,7 +186,7 @@ struct DampingRates {
   const DampingRates r = resolve_damping(p, m_eff_ref);
   DefaultLaw law;
   law.normal = {p.kn, r.nu_n};
-  law.tangential = {p.kt_over_kn * p.kn, r.nu_t, p.friction};
+  law.tangential = {p.kt_over_kn * p.kn, r.nu_t, p.friction, p.wall_friction.value_or(-1.0)};
   return law;
 }
 

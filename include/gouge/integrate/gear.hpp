@@ -4,6 +4,8 @@
 
 #include <gouge/integrate/integrator.hpp>
 
+#include <Eigen/Core>
+
 #include <array>
 #include <cstddef>
 #include <span>
@@ -23,10 +25,21 @@ namespace gouge {
 class Gear5 {
  public:
   static constexpr std::string_view name = "gear5";
-  /// With c0 = 3/16 the scheme amplifies an oscillation when ωΔt > 0.31, i.e. below 10 steps
-  /// per contact duration π/ω (20 per period); tests/integrate checks this against the
-  /// amplification matrix.
-  static constexpr double min_steps_per_contact = 10.0;
+  /// The one-step map of the scaled derivatives (r_0..r_5) for the damped oscillator
+  /// ẍ = −ω²x − γẋ at h = ωΔt, g = γΔt: what the time-step rule (time_step.hpp) takes the
+  /// stability boundary from. Undamped with c0 = 3/16 it amplifies above h = 0.313 (10 steps per
+  /// π/ω); the boundary shrinks with damping (h = 0.157 at ζ = 0.5), tests/integrate checks both.
+  [[nodiscard]] static Eigen::MatrixXd amplification(double h, double g, const IntegratorOptions& options = {}) {
+    const std::array<double, 6> c = {options.gear_c0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
+    Eigen::MatrixXd pascal = Eigen::MatrixXd::Zero(6, 6), correct = Eigen::MatrixXd::Identity(6, 6);
+    for (int i = 0; i < 6; ++i)
+      for (int j = i; j < 6; ++j) pascal(i, j) = binomial(j, i);
+    // Δ = (Δt²/2) a − r2 with a = −ω² r0 − γ r1/Δt at the predicted state
+    const std::array<double, 6> d = {-0.5 * h * h, -0.5 * g, -1.0, 0.0, 0.0, 0.0};
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) correct(i, j) += c[static_cast<std::size_t>(i)] * d[static_cast<std::size_t>(j)];
+    return correct * pascal;
+  }
 
   /// n degrees of freedom, all at rest at 0; time step dt > 0; options.gear_c0 the corrector c0.
   Gear5(std::size_t n, double dt, const IntegratorOptions& options = {})
@@ -115,6 +128,12 @@ class Gear5 {
       r4[k] += c4 * delta;
       r5[k] += c5 * delta;
     }
+  }
+
+  static constexpr double binomial(int n, int k) noexcept {
+    double b = 1;
+    for (int i = 1; i <= k; ++i) b = b * (n - k + i) / i;
+    return b;
   }
 
   double dt_;

@@ -10,6 +10,8 @@
 /// Driven DOFs (wall particles) are imposed with set() after predict() and after correct().
 /// Integrators have no virtual functions; the step loop is a template over the integrator type.
 
+#include <Eigen/Core>
+
 #include <concepts>
 #include <cstddef>
 #include <span>
@@ -31,9 +33,9 @@ concept Integrator =
     requires(I integ, const I cinteg, std::size_t k, double value, std::span<const double> acc) {
       /// Short name used in messages and configuration ("gear5", "verlet").
       { I::name } -> std::convertible_to<std::string_view>;
-      /// Smallest number of steps per contact duration π√(m/k) for which the scheme is
-      /// stable with margin (the guard in Simulation refuses larger Δt).
-      { I::min_steps_per_contact } -> std::convertible_to<double>;
+      /// The one-step map of the scheme's state for ẍ = −ω²x − γẋ at ωΔt = h, γΔt = g: the
+      /// time-step rule (time_step.hpp) finds the stability boundary from its spectral radius.
+      { I::amplification(value, value, IntegratorOptions{}) } -> std::convertible_to<Eigen::MatrixXd>;
       { cinteg.size() } -> std::same_as<std::size_t>;
       { cinteg.dt() } -> std::same_as<double>;
       integ.predict();

@@ -4,6 +4,8 @@
 
 #include <gouge/integrate/integrator.hpp>
 
+#include <Eigen/Core>
+
 #include <cstddef>
 #include <span>
 #include <stdexcept>
@@ -21,8 +23,21 @@ namespace gouge {
 class VelocityVerlet {
  public:
   static constexpr std::string_view name = "verlet";
-  /// Stable to ωΔt = 2 (1.57 steps per contact duration); the guard asks for a margin of 2.5.
-  static constexpr double min_steps_per_contact = 4.0;
+  /// The one-step map of (x, vΔt, aΔt²) for the damped oscillator ẍ = −ω²x − γẋ at h = ωΔt,
+  /// g = γΔt, forces evaluated with v* = v + aΔt as predict() does: what the time-step rule
+  /// (time_step.hpp) takes the stability boundary from (h = 2 undamped, 0.83 at ζ = 0.5).
+  [[nodiscard]] static Eigen::MatrixXd amplification(double h, double g, const IntegratorOptions& /*options*/ = {}) {
+    Eigen::MatrixXd m(3, 3);
+    for (int k = 0; k < 3; ++k) {
+      const double x = k == 0 ? 1.0 : 0.0, v = k == 1 ? 1.0 : 0.0, a = k == 2 ? 1.0 : 0.0;
+      const double x1 = x + v + 0.5 * a, v_half = v + 0.5 * a, v_star = v + a;
+      const double a1 = -h * h * x1 - g * v_star;
+      m(0, k) = x1;
+      m(1, k) = v_half + 0.5 * a1;
+      m(2, k) = a1;
+    }
+    return m;
+  }
 
   /// n degrees of freedom at rest at 0, time step dt > 0 (options unused).
   VelocityVerlet(std::size_t n, double dt, const IntegratorOptions& /*options*/ = {}) : dt_(dt) {

@@ -5,7 +5,6 @@
 /// so any particle store can feed them. Files are written atomically.
 
 #include <gouge/geometry/vec.hpp>
-#include <gouge/io/config.hpp>
 
 #include <cstdint>
 #include <filesystem>
@@ -14,6 +13,10 @@
 #include <vector>
 
 namespace gouge::io {
+
+/// Encoding of the data arrays of a VTK XML file.
+enum class VtkEncoding { binary, ascii };
+
 
 /// One frame of particles. `offsets` has n + 1 entries; polygon i is
 /// `vertices[offsets[i] .. offsets[i+1])`, counter-clockwise, in world coordinates. Every other

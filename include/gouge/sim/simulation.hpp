@@ -26,12 +26,15 @@
 #include <gouge/geometry/polygon.hpp>
 #include <gouge/integrate/gear.hpp>
 #include <gouge/integrate/integrator.hpp>
+#include <gouge/integrate/time_step.hpp>
 #include <gouge/integrate/verlet.hpp>
 #include <gouge/neighbor/verlet_list.hpp>
 #include <gouge/sample/sample.hpp>
 #include <gouge/sim/error.hpp>
 #include <gouge/sim/observables.hpp>
 #include <gouge/sim/parameters.hpp>
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -104,7 +107,7 @@ class Simulation {
   /// for the reference pair m_eff = m̄/2 (m̄ the mean bulk mass).
   Simulation(const sample::Sample& sample, const SimulationParameters& params)
     requires std::same_as<Law, DefaultLaw>
-      : Simulation(sample, params, make_default_law(params.material, 0.5 * mean_bulk_mass(sample, params.density))) {}
+      : Simulation(sample, params, make_default_law(params.material, 0.5 * mean_bulk_mass(sample, params.material.density))) {}
 
   /// Advances one time step. Throws SimulationError (see error.hpp) when the step produces a
   /// non-finite value or a containment.
@@ -173,8 +176,9 @@ class Simulation {
   [[nodiscard]] const WallVelocities& wall_velocities() const noexcept { return walls_; }
   /// Mean particle size ℓ̄ = √(mean cell area) (m).
   [[nodiscard]] double mean_size() const noexcept { return mean_size_; }
-  /// Contact duration π√(m_eff/k_n) of the stiffest, lightest pair (s); 0 if the law has no kn.
-  [[nodiscard]] double shortest_contact_duration() const noexcept { return t_contact_; }
+  /// The time-step rule's figures for this law and sample (integrate/time_step.hpp): the
+  /// contact time t* of the lightest contact, rotation and dashpot included, and the largest Δt.
+  [[nodiscard]] const TimeStepLimit& time_step_limit() const noexcept { return limit_; }
 
   /// The global observables now (O(particles + pairs)).
   [[nodiscard]] Observables observe() const {
@@ -373,7 +377,7 @@ class Simulation {
     if (s.kinds.size() != n_) fail("sample: " + std::to_string(n_) + " cells but " + std::to_string(s.kinds.size()) + " kinds");
     if (n_ == 0) fail("sample: no particles");
     if (!(s.width > 0.0 && std::isfinite(s.width))) fail("sample: width must be positive");
-    if (!(params_.density > 0.0)) fail("material.density must be positive");
+    if (!(params_.material.density > 0.0)) fail("material.density must be positive");
     if (!(params_.dt > 0.0 && std::isfinite(params_.dt))) fail("run.dt must be positive");
     if (!std::isfinite(params_.shear_rate)) fail("run.shear_rate must be finite");
     if (!(params_.skin > 0.0)) fail("neighbor skin must be positive");
@@ -400,8 +404,8 @@ class Simulation {
       if (!(a > 0.0)) fail("sample: cell " + std::to_string(k) + " has no positive area");
       const Vec2 c = geometry::centroid(cell);
       area_sum += a;
-      mass_[k] = params_.density * a;
-      inertia_[k] = params_.density * geometry::polar_moment(cell);
+      mass_[k] = params_.material.density * a;
+      inertia_[k] = params_.material.density * geometry::polar_moment(cell);
       const bool bulk = kind_[k] == sample::Kind::bulk;
       inv_mass_[k] = bulk ? 1.0 / mass_[k] : 0.0;
       inv_inertia_[k] = bulk ? 1.0 / inertia_[k] : 0.0;
@@ -447,32 +451,19 @@ class Simulation {
     update_world();
   }
 
+  // The one time-step rule (integrate/time_step.hpp) for this law and sample.
   void check_time_step() {
-    if constexpr (requires { law_.normal.kn; }) {
-      // lightest pair: the two lightest bulk particles (a wall partner counts as infinitely heavy)
-      double m1 = 0, m2 = 0;
-      for (std::size_t k = 0; k < n_; ++k) {
-        if (kind_[k] != sample::Kind::bulk) continue;
-        if (m1 == 0 || mass_[k] < m1) {
-          m2 = m1;
-          m1 = mass_[k];
-        } else if (m2 == 0 || mass_[k] < m2) {
-          m2 = mass_[k];
-        }
-      }
-      const double m_eff = m2 > 0 ? m1 * m2 / (m1 + m2) : m1;
-      if (!(m_eff > 0)) return;
-      t_contact_ = std::numbers::pi * std::sqrt(m_eff / law_.normal.kn);
-      const double steps = t_contact_ / params_.dt;
-      if (params_.check_time_step && steps < Integ::min_steps_per_contact) {
-        throw std::invalid_argument(
-            "run.dt = " + std::to_string(params_.dt) + " s gives only " + std::to_string(steps) +
-            " steps per contact of the stiffest, lightest pair (t_c = pi sqrt(m_eff/k_n) = " +
-            std::to_string(t_contact_) + " s); " + std::string(Integ::name) + " needs at least " +
-            std::to_string(Integ::min_steps_per_contact) + ": use run.dt <= " +
-            std::to_string(t_contact_ / Integ::min_steps_per_contact) + " s");
-      }
-    }
+    std::vector<unsigned char> bulk(n_);
+    for (std::size_t k = 0; k < n_; ++k) bulk[k] = kind_[k] == sample::Kind::bulk ? 1 : 0;
+    const ContactMasses masses = lightest_contact(mass_, inertia_, radius_, bulk);
+    limit_ = gouge::time_step_limit<Integ>(law_.stiffness_bound(), masses, params_.integrator);
+    if (!params_.check_time_step || !limit_.checked || params_.dt <= limit_.max_dt) return;
+    throw std::invalid_argument(fmt::format(
+        "run.dt = {:.6g} s is too large for the fastest contact mode (rotation and dashpot included: omega0 = "
+        "{:.4g} rad/s, damping ratio {:.3g}, omega0 dt = {:.3g}); {} is stable up to omega0 dt = {:.3g} there and "
+        "a run may use {:g} of it: use run.dt <= {:.4g} s",
+        params_.dt, limit_.omega, limit_.damping_ratio, limit_.omega * params_.dt, Integ::name, limit_.boundary,
+        time_step_safety, limit_.max_dt));
   }
 
   // ---- step parts ---------------------------------------------------------------------------
@@ -632,7 +623,10 @@ class Simulation {
       if (g.fallback) ++vanishing_lines_;
       const BodyMotion mi{pos_i, {integ_.velocity(i), integ_.velocity(n_ + i)}, integ_.velocity(2 * n_ + i)};
       const BodyMotion mj{pos_j, {integ_.velocity(j), integ_.velocity(n_ + j)}, integ_.velocity(2 * n_ + j)};
-      const ContactInput in = contact_input(g, mi, mj, cache[p].m_eff, dt);
+      const bool wall_i = kind_[i] != sample::Kind::bulk, wall_j = kind_[j] != sample::Kind::bulk;
+      ContactInput in = contact_input(g, mi, mj, cache[p].m_eff, dt);
+      in.kind_i = wall_i ? BodyKind::wall : BodyKind::bulk;
+      in.kind_j = wall_j ? BodyKind::wall : BodyKind::bulk;
       const ContactResult<History> r = law_.evaluate(in, rec.history);
       const PairLoads l = pair_loads(r, g, pos_i, pos_j);
       force_[i] += l.force_i.x();
@@ -642,7 +636,6 @@ class Simulation {
       force_[n_ + j] -= l.force_i.y();
       force_[2 * n_ + j] += l.torque_j;
       // loads on the wall layers (forces of the other particles on each wall particle)
-      const bool wall_i = kind_[i] != sample::Kind::bulk, wall_j = kind_[j] != sample::Kind::bulk;
       if (wall_i) add_wall_load(i, l.force_i);
       if (wall_j) add_wall_load(j, -l.force_i);
       if (!wall_i && !wall_j) ++n_bulk_bulk_;
@@ -770,7 +763,8 @@ class Simulation {
   std::vector<std::uint32_t> walls_idx_;
   std::vector<double> wall_x0_;
   std::size_t n_bulk_ = 0;
-  double mean_size_ = 0, y_bottom_ = 0, y_top_ = 0, gap_ = 0, t_contact_ = 0;
+  double mean_size_ = 0, y_bottom_ = 0, y_top_ = 0, gap_ = 0;
+  TimeStepLimit limit_;
   WallVelocities walls_;
   std::vector<double> force_, acc_;
   std::vector<Record> records_, records_next_;
@@ -796,19 +790,6 @@ class Simulation {
   bool timing_ = false;
   PhaseTimes times_;
 };
-
-/// Builds the default-law Simulation with the integrator params.integrator_kind names and calls
-/// f(simulation&) with it; returns what f returns (both instantiations must return the same type).
-/// This is how a driver turns the run.integrator configuration key into a template argument.
-template <class F>
-decltype(auto) with_default_simulation(const sample::Sample& sample, const SimulationParameters& params, F&& f) {
-  if (params.integrator_kind == IntegratorKind::verlet) {
-    Simulation<DefaultLaw, VelocityVerlet> sim(sample, params);
-    return f(sim);
-  }
-  Simulation<DefaultLaw, Gear5> sim(sample, params);
-  return f(sim);
-}
 
 extern template class Simulation<DefaultLaw, Gear5>;
 extern template class Simulation<DefaultLaw, VelocityVerlet>;

@@ -1,6 +1,6 @@
-#include "frame.hpp"
+#include <gouge/experiment/frame.hpp>
 
-namespace gouge::shear {
+namespace gouge::experiment {
 
 void Frame::clear() {
   for (auto* v : {&vertices, &velocity, &force, &from, &to, &point, &normal}) v->clear();
@@ -39,4 +39,4 @@ void Frame::write(const std::filesystem::path& stem, io::VtkEncoding encoding) c
   io::write_contacts(std::filesystem::path(stem).concat("_contacts.vtp"), c, encoding);
 }
 
-}  // namespace gouge::shear
+}  // namespace gouge::experiment

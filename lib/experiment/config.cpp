@@ -1,5 +1,5 @@
 // Experiment configuration: a schema of typed keys drives parsing, overrides, output and checks.
-#include <gouge/io/config.hpp>
+#include <gouge/experiment/config.hpp>
 
 #include <fmt/format.h>
 
@@ -19,7 +19,7 @@
 #include <sstream>
 #include <variant>
 
-namespace gouge::io {
+namespace gouge::experiment {
 
 ConfigError::ConfigError(std::string source, std::string key, std::uint32_t line,
                          const std::string& message)
@@ -90,9 +90,9 @@ constexpr Range non_negative{0.0, false};
 enum class Kind { integer, number, choice, orientation, number_or_name };
 
 struct Field {
-    std::string_view name;
-    std::string_view unit;
-    std::string_view meaning;
+    std::string name;
+    std::string unit;
+    std::string meaning;
     Kind kind;
     std::function<void(ExperimentConfig&, const Value&)> set;
     std::function<std::string(const ExperimentConfig&)> get;  ///< TOML (and JSON) literal
@@ -101,7 +101,7 @@ struct Field {
 template <class Access>
 Field number(std::string_view name, std::string_view unit, std::string_view meaning, Range range,
              Access access) {
-    return {name, unit, meaning, Kind::number,
+    return {std::string(name), std::string(unit), std::string(meaning), Kind::number,
             [=](ExperimentConfig& c, const Value& v) {
                 const double x = as_number(v);
                 range.check(x);
@@ -114,7 +114,7 @@ template <class Access>
 Field integer(std::string_view name, std::string_view unit, std::string_view meaning, std::int64_t lo,
               std::int64_t hi, Access access) {
     using T = std::remove_reference_t<decltype(access(std::declval<ExperimentConfig&>()))>;
-    return {name, unit, meaning, Kind::integer,
+    return {std::string(name), std::string(unit), std::string(meaning), Kind::integer,
             [=](ExperimentConfig& c, const Value& v) {
                 const std::int64_t x = as_integer(v);
                 if (x < lo || x > hi) {
@@ -132,7 +132,7 @@ using Names = std::array<std::pair<std::string_view, E>, N>;
 
 template <class E, std::size_t N, class Access>
 Field choice(std::string_view name, std::string_view meaning, Names<E, N> names, Access access) {
-    return {name, "-", meaning, Kind::choice,
+    return {std::string(name), "-", std::string(meaning), Kind::choice,
             [=](ExperimentConfig& c, const Value& v) {
                 const std::string& s = as_string(v);
                 for (const auto& [text, e] : names) {
@@ -195,7 +195,7 @@ void resolve(ExperimentConfig& c) {
     if (c.run.steps > 0) c.run.strain = static_cast<double>(c.run.steps) * c.run.dt * c.run.shear_rate;
 }
 
-const std::vector<Field>& schema() {
+const std::vector<Field>& base_schema() {
     constexpr auto max_int = std::numeric_limits<int>::max();
     constexpr auto max_i64 = std::numeric_limits<std::int64_t>::max();
     static const std::vector<Field> fields = {
@@ -223,12 +223,12 @@ const std::vector<Field>& schema() {
                       angle = as_number(v);
                   }
                   Range{-180.0, false, 180.0, false}.check(angle);
-                  c.sample.orientation = angle;
+                  c.sample.orientation_deg = angle;
               },
               [](const ExperimentConfig& c) {
-                  if (c.sample.orientation == 0.0) return quote("H");
-                  if (c.sample.orientation == 90.0) return quote("V");
-                  return format_number(c.sample.orientation);
+                  if (c.sample.orientation_deg == 0.0) return quote("H");
+                  if (c.sample.orientation_deg == 90.0) return quote("V");
+                  return format_number(c.sample.orientation_deg);
               }},
         integer("sample.seed", "-", "seed of the lattice jitter (std::mt19937_64)", 0, max_i64,
                 [](auto& c) -> auto& { return c.sample.seed; }),
@@ -243,6 +243,22 @@ const std::vector<Field>& schema() {
                [](auto& c) -> auto& { return c.material.kt_over_kn; }),
         number("material.friction", "-", "Coulomb friction coefficient mu", non_negative,
                [](auto& c) -> auto& { return c.material.friction; }),
+        Field{"material.wall_friction", "-",
+              "friction coefficient of contacts with a wall particle, or \"same\" (= material.friction)",
+              Kind::number_or_name,
+              [](ExperimentConfig& c, const Value& v) {
+                  if (const auto* s = std::get_if<std::string>(&v)) {
+                      if (*s != "same") throw FieldError{fmt::format("expected a number or \"same\", got {}", quote(*s))};
+                      c.material.wall_friction.reset();
+                      return;
+                  }
+                  const double x = as_number(v);
+                  non_negative.check(x);
+                  c.material.wall_friction = x;
+              },
+              [](const ExperimentConfig& c) {
+                  return c.material.wall_friction ? format_number(*c.material.wall_friction) : quote("same");
+              }},
         with_effect(choice("material.damping",
                            "damping: \"calibrated\" (eps_n = 0.5), \"paper-literal\" (0.9875), \"explicit\" (restitution_n) or \"rate\" (damping_n)",
                            damping_names, [](auto& c) -> auto& { return c.material.damping; }),
@@ -328,8 +344,34 @@ const std::vector<Field>& schema() {
     return fields;
 }
 
-const Field* find_field(std::string_view name) {
-    for (const Field& f : schema()) {
+/// The field of [law] key `key` (its range and value live in ExperimentConfig::law).
+Field law_field(const LawKey& key) {
+    const std::string name = key.name;
+    const auto find = [name](auto& c) -> auto& {
+        for (auto& k : c.law.keys) {
+            if (k.name == name) return k;
+        }
+        throw FieldError{"the law has no such key"};
+    };
+    return {"law." + key.name, key.unit, key.meaning, Kind::number,
+            [find](ExperimentConfig& c, const Value& v) {
+                const double x = as_number(v);
+                LawKey& k = find(c);
+                Range{k.min, false, k.max, false}.check(x);
+                k.value = x;
+            },
+            [find](const ExperimentConfig& c) { return format_number(find(c).value); }};
+}
+
+/// Every field: the base schema, then one per [law] key.
+std::vector<Field> schema(std::span<const LawKey> law_keys) {
+    std::vector<Field> fields = base_schema();
+    for (const LawKey& k : law_keys) fields.push_back(law_field(k));
+    return fields;
+}
+
+const Field* find_field(std::span<const Field> fields, std::string_view name) {
+    for (const Field& f : fields) {
         if (f.name == name) return &f;
     }
     return nullptr;
@@ -363,7 +405,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 9> aliases{{
 
 /// "unknown key; did you mean ...?" with the nearest known key: an alias of a paper symbol, or
 /// the smallest edit distance on the full name or on the key alone (one more across tables).
-std::string unknown_key_message(std::string_view name) {
+std::string unknown_key_message(std::span<const Field> fields, std::string_view name) {
     const auto dot = name.find('.');
     const std::string_view table = dot == std::string_view::npos ? std::string_view{} : name.substr(0, dot);
     const std::string_view leaf = dot == std::string_view::npos ? name : name.substr(dot + 1);
@@ -372,9 +414,10 @@ std::string unknown_key_message(std::string_view name) {
     }
     const Field* best = nullptr;
     std::size_t best_d = std::numeric_limits<std::size_t>::max();
-    for (const Field& f : schema()) {
-        const std::string_view f_table = f.name.substr(0, f.name.find('.'));
-        const std::string_view f_leaf = f.name.substr(f.name.find('.') + 1);
+    for (const Field& f : fields) {
+        const std::string_view f_name = f.name;
+        const std::string_view f_table = f_name.substr(0, f_name.find('.'));
+        const std::string_view f_leaf = f_name.substr(f_name.find('.') + 1);
         const std::size_t d =
             std::min(edit_distance(name, f.name), edit_distance(leaf, f_leaf) + (f_table == table ? 0U : 1U));
         if (d < best_d) {
@@ -427,12 +470,6 @@ Value parse_value_text(std::string_view text, Kind kind) {
     return std::string(text);
 }
 
-/// Steps per flat contact of a mean pair below which a run is refused: Gear's corrector amplifies
-/// below about 10 (reference/model-notes.md); Verlet is neutral up to omega dt = 2, and 4 steps
-/// (omega dt = pi/4) leave room for cells lighter than the mean.
-constexpr double min_steps_per_contact_gear = 10.0;
-constexpr double min_steps_per_contact_verlet = 4.0;
-
 /// Cross-key rules; `line` gives the line of a key when known.
 void validate_impl(const ExperimentConfig& c, std::string_view source,
                    const std::function<std::uint32_t(std::string_view)>& line) {
@@ -440,7 +477,8 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
         throw ConfigError(std::string(source), std::string(key), line(key), message);
     };
     // Every single-key rule again, so that a hand-built struct is checked the same way.
-    for (const Field& f : schema()) {
+    const std::vector<Field> fields = schema(c.law.keys);
+    for (const Field& f : fields) {
         ExperimentConfig copy = c;
         try {
             f.set(copy, parse_value_text(f.get(c), f.kind));
@@ -452,7 +490,7 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
         fail("material.restitution_n",
              fmt::format("{} conflicts with material.damping = {} (eps_n = {}); set material.damping = "
                          "\"explicit\" or drop one of the two",
-                         c.material.restitution_n, find_field("material.damping")->get(c), *r));
+                         c.material.restitution_n, find_field(fields, "material.damping")->get(c), *r));
     }
     if (c.material.damping == Damping::rate && !(c.material.damping_n > 0.0)) {
         fail("material.damping_n", "material.damping = \"rate\" needs material.damping_n > 0 (1/s)");
@@ -460,7 +498,7 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
     if (c.material.damping != Damping::rate && c.material.damping_n != 0.0) {
         fail("material.damping_n", fmt::format("{} 1/s conflicts with material.damping = {}; set material.damping = "
                                                "\"rate\" or drop material.damping_n",
-                                               c.material.damping_n, find_field("material.damping")->get(c)));
+                                               c.material.damping_n, find_field(fields, "material.damping")->get(c)));
     }
     if (const auto ratio = c.material.restitution_t_over_n; ratio && c.material.damping != Damping::rate) {
         const double eps_t = c.material.restitution_n * *ratio;
@@ -469,22 +507,12 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
                  fmt::format("eps_t = eps_n * restitution_t_over_n = {} must not exceed 1", eps_t));
         }
     }
-    // Stability of the time step for the mean pair of cells (the simulation checks exact masses).
-    const double side = c.sample.spacing * c.sample.shrink;
-    const double m_eff = 0.5 * c.material.density * side * side;
-    const double omega = std::sqrt(c.material.kn / m_eff);
-    const double limit = std::numbers::pi / (c.run.integrator == IntegratorKind::gear5 ? min_steps_per_contact_gear
-                                                                                    : min_steps_per_contact_verlet);
-    if (omega * c.run.dt > limit) {
-        fail("run.dt", fmt::format("{} s is unstable for k_n = {} N/m and a mean pair of mass {} kg "
-                                   "(contact time {:.4g} s, {:.3g} steps per contact; {} needs at least {:.3g}); "
-                                   "use run.dt <= {:.3g} s",
-                                   c.run.dt, c.material.kn, m_eff, std::numbers::pi / omega,
-                                   std::numbers::pi / (omega * c.run.dt),
-                                   c.run.integrator == IntegratorKind::gear5 ? "gear5" : "verlet",
-                                   std::numbers::pi / limit, limit / omega));
+    if (total_steps(c) == 0) {
+        fail("run.strain", fmt::format("strain {} at run.shear_rate = {} 1/s and run.dt = {} s is {} steps: expected "
+                                       "1 to 1e18 steps; change run.strain or set run.steps",
+                                       c.run.strain, c.run.shear_rate, c.run.dt,
+                                       c.run.strain / (c.run.shear_rate * c.run.dt)));
     }
-    if (total_steps(c) == 0) fail("run.strain", "the run has no step: raise run.strain or set run.steps");
     if (c.events.profile_bins > c.sample.ny) {
         fail("events.profile_bins", fmt::format("{} bins exceed sample.ny = {} rows", c.events.profile_bins, c.sample.ny));
     }
@@ -502,7 +530,7 @@ void validate(const ExperimentConfig& config, std::string_view source_name) {
     validate_impl(config, source_name, [](std::string_view) { return 0U; });
 }
 
-ExperimentConfig parse_config(std::string_view text, std::string_view source_name) {
+ExperimentConfig parse_config(std::string_view text, std::string_view source_name, std::span<const LawKey> law_keys) {
     const std::string source(source_name);
     toml::table root;
     try {
@@ -511,6 +539,8 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
         throw ConfigError(source, "", e.source().begin.line, fmt::format("TOML syntax: {}", e.description()));
     }
     ExperimentConfig c;
+    c.law.keys.assign(law_keys.begin(), law_keys.end());
+    const std::vector<Field> fields = schema(law_keys);
     std::map<std::string, std::uint32_t, std::less<>> lines;
     std::vector<std::pair<std::string, const toml::node*>> items;
     for (const auto& [table_key, table_node] : root) {
@@ -518,12 +548,15 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
         const toml::table* table = table_node.as_table();
         if (!table) {
             throw ConfigError(source, table_name, line_of(table_node),
-                              fmt::format("{} (keys belong to tables such as [sample])", unknown_key_message(table_name)));
+                              fmt::format("{} (keys belong to tables such as [sample])", unknown_key_message(fields, table_name)));
         }
-        if (std::none_of(schema().begin(), schema().end(),
+        if (std::none_of(fields.begin(), fields.end(),
                          [&](const Field& f) { return f.name.substr(0, f.name.find('.')) == table_name; })) {
             throw ConfigError(source, table_name, line_of(table_node),
-                              "unknown table (expected [sample], [material], [run], [output] or [events])");
+                              table_name == "law" ? "this program's contact law has no [law] keys (the default law "
+                                                    "reads [material])"
+                                                  : "unknown table (expected [sample], [material], [run], [output], "
+                                                    "[events] or, for a user's law, [law])");
         }
         for (const auto& [key, node] : *table) {
             items.emplace_back(table_name + "." + std::string(key.str()), &node);
@@ -532,12 +565,12 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
     // Unknown keys fail first; known ones are applied in schema order (TOML++ iterates tables
     // alphabetically), so that presets precede restitution_n and run.strain precedes run.steps.
     for (const auto& [name, node] : items) {
-        if (!find_field(name)) throw ConfigError(source, name, line_of(*node), unknown_key_message(name));
+        if (!find_field(fields, name)) throw ConfigError(source, name, line_of(*node), unknown_key_message(fields, name));
     }
-    auto rank = [](const std::string& name) { return find_field(name) - schema().data(); };
+    auto rank = [&](const std::string& name) { return find_field(fields, name) - fields.data(); };
     std::sort(items.begin(), items.end(), [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
     for (const auto& [name, node] : items) {
-        const Field* f = find_field(name);
+        const Field* f = find_field(fields, name);
         lines[name] = line_of(*node);
         Value v;
         if (auto i = node->value_exact<std::int64_t>()) {
@@ -572,7 +605,7 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
 
 std::string_view default_config_text() {
     static const std::string text =
-        "# gouge-shear default experiment: the calibrated Fig. 4 experiment (docs/calibration.md).\n"
+        "# default experiment of gouge-shear: the calibrated Fig. 4 experiment (docs/calibration.md).\n"
         "# The paper's 16x16 isotropic sample, mu = 0.5, the paper's parameters (Pena, McNamara, Lind &\n"
         "# Herrmann, section 2) with the calibrated damping eps_n = 0.5, sheared at 10x the paper's rate\n"
         "# (still quasi-static: shear_rate * contact time ~ 4e-5) to strain 0.3, so that several avalanches\n"
@@ -583,18 +616,23 @@ std::string_view default_config_text() {
     return text;
 }
 
-ExperimentConfig load_config(const std::filesystem::path& path) {
+ExperimentConfig load_config(const std::filesystem::path& path, std::span<const LawKey> law_keys) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw ConfigError(path.string(), "", 0, "is a directory; expected a TOML configuration file");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ConfigError(path.string(), "", 0, "cannot open the configuration file for reading");
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw ConfigError(path.string(), "", 0, "read error");
-    return parse_config(text.str(), path.string());
+    return parse_config(text.str(), path.string(), law_keys);
 }
 
 void apply_overrides(ExperimentConfig& config, std::span<const std::string> assignments) {
     const std::string source = "--set";
     ExperimentConfig updated = config;
+    const std::vector<Field> fields = schema(config.law.keys);
     for (const std::string_view assignment : assignments) {
         const auto eq = assignment.find('=');
         if (eq == std::string_view::npos) {
@@ -602,8 +640,8 @@ void apply_overrides(ExperimentConfig& config, std::span<const std::string> assi
         }
         std::string name(assignment.substr(0, eq));
         std::erase_if(name, [](char ch) { return ch == ' ' || ch == '\t'; });
-        const Field* f = find_field(name);
-        if (!f) throw ConfigError(source, name, 0, unknown_key_message(name));
+        const Field* f = find_field(fields, name);
+        if (!f) throw ConfigError(source, name, 0, unknown_key_message(fields, name));
         try {
             f->set(updated, parse_value_text(assignment.substr(eq + 1), f->kind));
         } catch (const FieldError& e) {
@@ -622,10 +660,11 @@ void apply_override(ExperimentConfig& config, std::string_view assignment) {
 }
 
 std::string to_toml(const ExperimentConfig& config) {
-    std::string out = fmt::format("# gouge-shear experiment, fully resolved ({} steps).\n", total_steps(config));
+    std::string out = fmt::format("# shear experiment, fully resolved ({} steps).\n", total_steps(config));
     std::string_view table;
-    for (const Field& f : schema()) {
-        const std::string_view t = f.name.substr(0, f.name.find('.'));
+    const std::vector<Field> fields = schema(config.law.keys);
+    for (const Field& f : fields) {
+        const std::string_view t = std::string_view(f.name).substr(0, f.name.find('.'));
         if (t != table) {
             out += fmt::format("\n[{}]\n", t);
             table = t;
@@ -639,8 +678,9 @@ std::string to_toml(const ExperimentConfig& config) {
 std::string to_json(const ExperimentConfig& config) {
     std::string out = "{";
     std::string_view table;
-    for (const Field& f : schema()) {
-        const std::string_view t = f.name.substr(0, f.name.find('.'));
+    const std::vector<Field> fields = schema(config.law.keys);
+    for (const Field& f : fields) {
+        const std::string_view t = std::string_view(f.name).substr(0, f.name.find('.'));
         if (t != table) {
             out += fmt::format("{}\"{}\": {{", table.empty() ? "" : "}, ", t);
             table = t;
@@ -652,10 +692,17 @@ std::string to_json(const ExperimentConfig& config) {
     return out + "}}";
 }
 
-std::vector<KeyInfo> config_keys() {
+std::vector<KeyInfo> config_keys(std::span<const LawKey> law_keys) {
     std::vector<KeyInfo> keys;
-    for (const Field& f : schema()) keys.push_back({f.name, f.unit, f.meaning});
+    for (const Field& f : schema(law_keys)) keys.push_back({f.name, f.unit, f.meaning});
     return keys;
 }
 
-}  // namespace gouge::io
+double LawConfig::get(std::string_view name) const {
+    for (const LawKey& k : keys) {
+        if (k.name == name) return k.value;
+    }
+    throw std::out_of_range(fmt::format("law.{}: the law declares no such key", name));
+}
+
+}  // namespace gouge::experiment

@@ -1,13 +1,13 @@
 // summary.json, written with fmt.
 #include <gouge/io/files.hpp>
-#include <gouge/io/summary.hpp>
+#include <gouge/experiment/summary.hpp>
 #include <gouge/version.hpp>
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-namespace gouge::io {
+namespace gouge::experiment {
 
 namespace {
 std::string number(double x) { return std::isfinite(x) ? fmt::format("{}", x) : "null"; }
@@ -42,7 +42,7 @@ std::string summary_json(const RunSummary& s, const ExperimentConfig& config) {
 }
 
 void write_summary(const std::filesystem::path& path, const RunSummary& summary, const ExperimentConfig& config) {
-    write_file_atomic(path, summary_json(summary, config));
+    io::write_file_atomic(path, summary_json(summary, config));
 }
 
-}  // namespace gouge::io
+}  // namespace gouge::experiment

@@ -5,7 +5,6 @@
 /// pair of .vtp files.
 
 #include <gouge/geometry/vec.hpp>
-#include <gouge/io/config.hpp>
 #include <gouge/io/vtk.hpp>
 #include <gouge/sim/simulation.hpp>
 
@@ -15,7 +14,7 @@
 #include <numbers>
 #include <vector>
 
-namespace gouge::shear {
+namespace gouge::experiment {
 
 /// Particles and contacts of one instant, in world coordinates with x wrapped into [0, L_x).
 struct Frame {
@@ -87,4 +86,4 @@ struct Frame {
   void write(const std::filesystem::path& stem, io::VtkEncoding encoding) const;
 };
 
-}  // namespace gouge::shear
+}  // namespace gouge::experiment

@@ -1,0 +1,188 @@
+#pragma once
+/// @file
+/// The configuration of a shear experiment: the one parameter model of the project.
+///
+/// Each TOML table is one plain struct, and each struct is the library's own type where one
+/// exists: [sample] is sample::SampleOptions, [material] is gouge::MaterialParameters (the
+/// particles' density and the default law), [run] the time stepping and driving, [output] and
+/// [events] the experiment's. simulation_parameters() (experiment/experiment.hpp) is the one
+/// mapping to a Simulation. A user's law adds its own numeric keys in a [law] table (LawKey).
+/// Parsing is driven by a schema (every key typed, documented and range-checked); `--set
+/// table.key=value` overrides go through the same schema; to_toml() writes a fully resolved
+/// configuration that parses back to the same values. TOML++ stays inside lib/experiment.
+
+#include <gouge/boundary/shear_cell.hpp>
+#include <gouge/contact/default_law.hpp>
+#include <gouge/io/vtk.hpp>
+#include <gouge/sample/sample.hpp>
+#include <gouge/sim/parameters.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gouge::experiment {
+
+/// Any problem with a configuration: parse error, unknown key, wrong type, value out of range.
+/// `what()` names the source (file name or "--set"), the key, the line when known and what was
+/// expected.
+class ConfigError : public std::runtime_error {
+ public:
+  /// Builds the message "SOURCE[:LINE]: KEY: MESSAGE" (LINE omitted when 0, KEY when empty).
+  ConfigError(std::string source, std::string key, std::uint32_t line, const std::string& message);
+  /// File name, "<embedded default>" or "--set".
+  [[nodiscard]] const std::string& source() const noexcept { return source_; }
+  /// The offending key as "table.key" (empty for a syntax error).
+  [[nodiscard]] const std::string& key() const noexcept { return key_; }
+  /// 1-based line in the source, 0 when unknown.
+  [[nodiscard]] std::uint32_t line() const noexcept { return line_; }
+
+ private:
+  std::string source_;
+  std::string key_;
+  std::uint32_t line_;
+};
+
+/// Corrector coefficient c0 of the Gear scheme: 3/16 (the usual one) or 3/20 (Gear's advice for
+/// velocity-dependent forces).
+enum class GearC0 { three_sixteenths, three_twentieths };
+/// Reference level K0 of the avalanche threshold: measured steady velocity profile, or the
+/// affine profile γ̇(y − y_mid).
+enum class K0Method { profile, affine };
+using io::VtkEncoding;  ///< encoding of the VTK XML snapshots (io/vtk.hpp)
+
+/// [run]: time stepping and driving.
+struct RunConfig {
+  double dt = default_time_step;            ///< time step Δt (s)
+  double shear_rate = default_shear_rate;   ///< γ̇ (1/s)
+  double strain = 0.3;                      ///< total strain γ to run (ignored when steps > 0)
+  std::uint64_t steps = 0;                  ///< total steps; 0 = derived from strain
+  /// Time integrator: velocity Verlet, converged at the default Δt; Gear5 needs Δt ≤ 0.0025 s here
+  /// (the time-step rule, integrate/time_step.hpp).
+  IntegratorKind integrator = IntegratorKind::verlet;
+  GearC0 gear_c0 = GearC0::three_sixteenths;  ///< Gear corrector c0
+  WallMode wall_mode = WallMode::symmetric;   ///< wall motion
+  double skin = 0.1;                          ///< Verlet-list skin in units of the mean cell size ℓ
+
+  /// Field-wise equality.
+  friend bool operator==(const RunConfig&, const RunConfig&) = default;
+};
+
+/// [output]: what is written and how often (intervals in steps; 0 = never).
+struct OutputConfig {
+  std::uint64_t timeseries_every = 100;        ///< steps between rows of timeseries.csv, ≥ 1
+  std::uint64_t snapshot_every = 200000;       ///< steps between scheduled VTK snapshots
+  std::uint64_t checkpoint_every = 200000;     ///< steps between checkpoints
+  std::uint64_t snapshots_before_events = 3;   ///< snapshot just before this many largest events
+  VtkEncoding vtk_encoding = VtkEncoding::binary;  ///< VTK data encoding
+
+  /// Field-wise equality.
+  friend bool operator==(const OutputConfig&, const OutputConfig&) = default;
+};
+
+/// [events]: avalanche detection on the K stream.
+struct EventsConfig {
+  K0Method k0_method = K0Method::profile;  ///< how K0 is obtained
+  /// An avalanche is K > threshold_factor·K0; 2 sits above the baseline of K of the soft
+  /// particles (1.0-1.5 K0, docs/calibration.md).
+  double threshold_factor = 2.0;
+  double min_quiet_gap = 5.0;  ///< runs above threshold closer than this merge (s)
+  double k0_window = 0.005;    ///< strain over which the velocity profile is averaged
+  int profile_bins = 0;        ///< y bins of the profile; 0 = one per lattice row
+
+  /// Field-wise equality.
+  friend bool operator==(const EventsConfig&, const EventsConfig&) = default;
+};
+
+/// One numeric key of a user law's [law] table, with its current value.
+struct LawKey {
+  std::string name;     ///< key inside [law], e.g. "cohesion" (letters, digits, '_')
+  std::string unit;     ///< SI unit, "-" when dimensionless
+  std::string meaning;  ///< one line, for --help and config.toml
+  double value = 0;     ///< default, then the configured value
+  double min = -1e308;  ///< smallest accepted value (closed)
+  double max = 1e308;   ///< largest accepted value (closed)
+
+  /// Field-wise equality.
+  friend bool operator==(const LawKey&, const LawKey&) = default;
+};
+
+/// [law]: the keys a user's law declares (empty for the default law, which reads [material]).
+struct LawConfig {
+  std::vector<LawKey> keys;  ///< in declaration order
+
+  /// The value of key `name`; throws std::out_of_range naming it when the law has no such key.
+  [[nodiscard]] double get(std::string_view name) const;
+  /// Field-wise equality.
+  friend bool operator==(const LawConfig&, const LawConfig&) = default;
+};
+
+/// A complete experiment.
+struct ExperimentConfig {
+  sample::SampleOptions sample;  ///< [sample]
+  MaterialParameters material;   ///< [material]
+  RunConfig run;                 ///< [run]
+  OutputConfig output;           ///< [output]
+  EventsConfig events;           ///< [events]
+  LawConfig law;                 ///< [law]
+
+  /// Field-wise equality (exact for doubles: round trips must be exact).
+  friend bool operator==(const ExperimentConfig&, const ExperimentConfig&) = default;
+};
+
+/// The embedded default experiment as commented TOML: `to_toml(ExperimentConfig{})` under a
+/// header, so the member initializers are its one source of truth. It is the calibrated Fig. 4
+/// experiment: the paper's 16×16 isotropic sample, μ = 0.5, the paper's parameters with the
+/// calibrated damping, at 10× the paper's shear rate to strain 0.3 with the threshold at 2 K0.
+[[nodiscard]] std::string_view default_config_text();
+
+/// Parses a TOML text; keys not given keep the defaults of ExperimentConfig, and of `law_keys`
+/// for the [law] table (a [law] table is refused when `law_keys` is empty). `source_name` names
+/// the text in error messages. Throws ConfigError.
+[[nodiscard]] ExperimentConfig parse_config(std::string_view text, std::string_view source_name,
+                                            std::span<const LawKey> law_keys = {});
+
+/// Reads and parses a TOML file. Throws ConfigError (also when the file cannot be read or is a
+/// directory).
+[[nodiscard]] ExperimentConfig load_config(const std::filesystem::path& path, std::span<const LawKey> law_keys = {});
+
+/// Applies overrides "table.key=value" in order (each value typed and range-checked by the
+/// schema: integers, numbers, names; quotes around strings are optional), then checks the whole
+/// configuration once, so that a cross-key rule sees all of them together. Throws ConfigError
+/// with source "--set"; `config` is then unchanged.
+void apply_overrides(ExperimentConfig& config, std::span<const std::string> assignments);
+
+/// `apply_overrides` with one assignment.
+void apply_override(ExperimentConfig& config, std::string_view assignment);
+
+/// Checks every range rule and cross-key rule of the configuration alone (presets against
+/// explicit values, ε_t ≤ 1, a run with steps, ...). The time step is checked where the sample's
+/// masses are known, by the one rule of integrate/time_step.hpp (experiment::check()).
+/// `source_name` names the configuration in the message. Throws ConfigError.
+void validate(const ExperimentConfig& config, std::string_view source_name);
+
+/// The fully resolved configuration as commented TOML (every key, with its unit);
+/// `parse_config(to_toml(c), ..., c.law.keys) == c` for every valid c.
+[[nodiscard]] std::string to_toml(const ExperimentConfig& config);
+
+/// The fully resolved configuration as one JSON object {"sample": {...}, ...}.
+[[nodiscard]] std::string to_json(const ExperimentConfig& config);
+
+/// Total number of steps: run.steps when > 0, else round(strain / (γ̇ Δt)).
+[[nodiscard]] std::uint64_t total_steps(const ExperimentConfig& config) noexcept;
+
+/// Description of one configuration key, for documentation and `--help`.
+struct KeyInfo {
+  std::string name;     ///< "table.key"
+  std::string unit;     ///< SI unit or "-" for dimensionless / names
+  std::string meaning;  ///< one line
+};
+
+/// Every known key, in table order, with the [law] keys of `law_keys` last.
+[[nodiscard]] std::vector<KeyInfo> config_keys(std::span<const LawKey> law_keys = {});
+
+}  // namespace gouge::experiment

@@ -1,0 +1,1 @@
+target_sources(gouge_core PRIVATE verlet_list.cpp)
