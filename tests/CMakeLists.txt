@@ -32,8 +32,14 @@ foreach(module IN ITEMS geometry sample contact neighbor integrate boundary sim 
 endforeach()
 
 # The example programs run as tests too: each exits non-zero when its own check fails.
+# custom_contact_law (a user's law on gouge::experiment): an 8x8 run, --resume, the [law] key's
+# range and --help, and cohesion changing the stored energy (tests/package/check runs the same
+# check on the copy built out of the tree against the installed package).
 if(TARGET custom_contact_law)
-  add_test(NAME examples:custom_contact_law COMMAND custom_contact_law)
+  add_test(NAME examples:custom_contact_law
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/programs/check_custom_contact_law.py"
+            $<TARGET_FILE:custom_contact_law> "${CMAKE_CURRENT_BINARY_DIR}/custom_contact_law")
+  set_tests_properties(examples:custom_contact_law PROPERTIES TIMEOUT 120)
 endif()
 if(TARGET geometry_demo)
   add_test(NAME examples:geometry_demo

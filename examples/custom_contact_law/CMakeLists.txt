@@ -1,3 +1,15 @@
-# A user's own contact law (cohesion) plugged into gouge::Simulation without touching the library.
+# custom_contact_law: a user's program with its own contact law, a standalone CMake project.
+#
+# Out of the tree, against an installed gouge (docs/custom-law.md):
+#   cmake -S examples/custom_contact_law -B build -DCMAKE_PREFIX_PATH=/opt/gouge && cmake --build build
+# In the tree, examples/CMakeLists.txt adds it with add_subdirectory and gouge::experiment exists.
+cmake_minimum_required(VERSION 3.22)
+project(custom_contact_law CXX)
+
+if(NOT TARGET gouge::experiment)
+  find_package(gouge CONFIG REQUIRED)
+endif()
+
 add_executable(custom_contact_law main.cpp)
-target_link_libraries(custom_contact_law PRIVATE gouge::core gouge_warnings)
+target_compile_features(custom_contact_law PRIVATE cxx_std_20)
+target_link_libraries(custom_contact_law PRIVATE gouge::experiment)
