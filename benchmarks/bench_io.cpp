@@ -1,6 +1,7 @@
 // Cost of the output side per call: a time-series row, a progress check, a checkpoint, a snapshot.
 // Numbers in docs/io.md ("Cost").
 #include <gouge/io/archive.hpp>
+#include <gouge/experiment/columns.hpp>
 #include <gouge/io/csv.hpp>
 #include <gouge/io/progress.hpp>
 #include <gouge/io/vtk.hpp>
@@ -24,13 +25,14 @@ fs::path scratch() {
 }
 
 void BM_TimeseriesRow(benchmark::State& state) {
-    CsvWriter w = CsvWriter::create(scratch() / "ts.csv", timeseries_columns());
-    TimeseriesRow r;
+    using namespace gouge::experiment;
+    CsvWriter w = CsvWriter::create(scratch() / "ts.csv", csv_columns(timeseries_columns));
+    gouge::Observables o;
     for (auto _ : state) {
-        r.time += 0.5;
-        r.strain = r.time * 1.25e-5;
-        r.kinetic_energy = 1e-5 * (1.0 + std::sin(r.time));
-        w.write_row(r.values());
+        o.time += 0.5;
+        o.strain = o.time * 1.25e-5;
+        o.kinetic = 1e-5 * (1.0 + std::sin(o.time));
+        w.write_row(row(timeseries_columns, TimeseriesRecord{o, 1e-6}));
     }
     state.SetItemsProcessed(state.iterations());
 }

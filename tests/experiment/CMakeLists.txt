@@ -1,2 +1,3 @@
 # The experiment module: configuration, run directory, columns, summary.
-gouge_add_test(test_experiment SOURCES test_config.cpp LIBS gouge::experiment)
+find_package(nlohmann_json REQUIRED)
+gouge_add_test(test_experiment SOURCES test_config.cpp test_run_directory.cpp LIBS gouge::experiment nlohmann_json::nlohmann_json)

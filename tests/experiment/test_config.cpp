@@ -1,5 +1,5 @@
 // Experiment configuration: embedded default, round trips, overrides, every error message.
-#include <gouge/io/config.hpp>
+#include <gouge/experiment/config.hpp>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -11,7 +11,10 @@
 #include <string>
 #include <vector>
 
-using namespace gouge::io;
+using namespace gouge::experiment;
+using gouge::Damping;
+using gouge::calibrated_restitution_n;
+using gouge::paper_restitution_n;
 using gouge::IntegratorKind;
 using gouge::WallMode;
 using Catch::Matchers::Contains;
@@ -47,7 +50,7 @@ ExperimentConfig non_default() {
     c.sample.ny = 24;
     c.sample.spacing = 0.75;
     c.sample.lambda = 2.3;
-    c.sample.orientation = 30.5;
+    c.sample.orientation_deg = 30.5;
     c.sample.seed = 9'000'000'000'000'000'000ULL;
     c.sample.shrink = 0.99;
     c.material.kt_over_kn = 0.1 + 0.2;  // not a short decimal
@@ -128,12 +131,12 @@ TEST_CASE("to_json holds every key with its resolved value", "[io][config]") {
 TEST_CASE("keys not given keep their defaults; orientation and presets", "[io][config]") {
     const auto c = parse_config("[sample]\norientation = \"V\"\nlambda = 2.3\n[material]\ndamping = \"paper-literal\"\n",
                                 "a.toml");
-    CHECK(c.sample.orientation == 90.0);
+    CHECK(c.sample.orientation_deg == 90.0);
     CHECK(c.sample.lambda == 2.3);
     CHECK(c.sample.nx == 16);
     CHECK(c.material.damping == Damping::paper_literal);
     CHECK(c.material.restitution_n == paper_restitution_n);
-    CHECK(parse_config("[sample]\norientation = -45\n", "a.toml").sample.orientation == -45.0);
+    CHECK(parse_config("[sample]\norientation = -45\n", "a.toml").sample.orientation_deg == -45.0);
     CHECK(parse_config("[material]\nkn = 800\n", "a.toml").material.kn == 800.0);  // integer for a number
     const auto explicit_eps = parse_config("[material]\nrestitution_n = 0.8\n", "a.toml");
     CHECK(explicit_eps.material.damping == Damping::explicit_value);
@@ -200,15 +203,11 @@ TEST_CASE("configuration errors name the source, line, key and what was expected
                    Contains("material.restitution_t_over_n: expected a number or \"derived\", got \"auto\""));
         CHECK_THAT(parse_error("[events]\nprofile_bins = 17\n"), Contains("events.profile_bins: 17 bins exceed sample.ny = 16"));
     }
-    SECTION("an unstable time step says which one would do") {
-        // l = 0.1 m: m_eff = 0.05 kg, omega = 89.4/s, omega dt = 0.447 > pi/10 (gear5 needs >= 10 steps per contact).
-        const auto m = parse_error("[sample]\nspacing = 0.1\n[run]\ndt = 0.005\n");
-        CHECK_THAT(m, Contains("exp.toml:4: run.dt: 0.005 s is unstable"));
-        CHECK_THAT(m, Contains("mass 0.05 kg (contact time 0.03512 s, 7.02 steps per contact; gear5 needs at least 10)"));
-        CHECK_THAT(m, Contains("use run.dt <= 0.00351 s"));
-        // Velocity Verlet takes it (limit pi/4), and gear5 takes the suggested step.
-        CHECK_NOTHROW(parse_config("[sample]\nspacing = 0.1\n[run]\nintegrator = \"verlet\"\n", "a.toml"));
-        CHECK_NOTHROW(parse_config("[sample]\nspacing = 0.1\n[run]\ndt = 0.00351\n", "a.toml"));
+    SECTION("a run without steps says how many the strain gives") {
+        CHECK_THAT(parse_error("[run]\nstrain = 1e-12\n"), Contains("run.strain: strain 1e-12 at run.shear_rate"));
+    }
+    SECTION("a [law] table needs a law that declares keys") {
+        CHECK_THAT(parse_error("[law]\ncohesion = 3\n"), Contains("this program's contact law has no [law] keys"));
     }
     SECTION("TOML syntax errors carry the line") {
         CHECK_THAT(parse_error("[sample]\nnx = 16\nny = = 3\n"), Contains("exp.toml:3: TOML syntax:"));
@@ -246,9 +245,9 @@ TEST_CASE("overrides are typed by the schema", "[io][config]") {
     apply_override(c, "material.friction=5");
     CHECK(c.material.friction == 5.0);
     apply_override(c, "sample.orientation = V");
-    CHECK(c.sample.orientation == 90.0);
+    CHECK(c.sample.orientation_deg == 90.0);
     apply_override(c, "sample.orientation=30");
-    CHECK(c.sample.orientation == 30.0);
+    CHECK(c.sample.orientation_deg == 30.0);
     apply_override(c, "run.integrator=\"verlet\"");
     CHECK(c.run.integrator == IntegratorKind::verlet);
     apply_override(c, "run.gear_c0=3/20");
@@ -280,7 +279,7 @@ TEST_CASE("overrides are typed by the schema", "[io][config]") {
 
 TEST_CASE("overrides are applied together and checked once", "[io][config]") {
     // Alone, this rate leaves the default strain no step; with the steps that follow it is valid.
-    CHECK_THAT(override_error("run.shear_rate=1000"), Contains("--set: run.strain: the run has no step"));
+    CHECK_THAT(override_error("run.shear_rate=1000"), Contains("--set: run.strain: strain 0.3 at run.shear_rate = 1000 1/s and run.dt = 0.005 s is 0.06 steps"));
     ExperimentConfig c;
     const std::vector<std::string> sets{"run.shear_rate=1000", "run.steps=100"};
     apply_overrides(c, sets);
@@ -293,8 +292,8 @@ TEST_CASE("overrides are applied together and checked once", "[io][config]") {
     CHECK_THROWS_WITH(apply_overrides(c, bad), Contains("--set: sample.nx: expected an integer"));
     CHECK(c == before);
     // A cross-key rule is still checked on the result.
-    const std::vector<std::string> unstable{"run.steps=100", "sample.spacing=0.01"};
-    CHECK_THROWS_WITH(apply_overrides(c, unstable), Contains("--set: run.dt:"));
+    const std::vector<std::string> conflict{"run.steps=100", "material.damping=rate"};
+    CHECK_THROWS_WITH(apply_overrides(c, conflict), Contains("--set: material.damping_n: material.damping = \"rate\" needs"));
     CHECK(c == before);
 }
 
@@ -306,7 +305,6 @@ TEST_CASE("override errors name --set and the key", "[io][config]") {
     CHECK_THAT(override_error("material.nu_n=0.5"), Contains("did you mean \"material.damping_n\"?"));
     CHECK_THAT(override_error("material.mu=0.5"), Contains("--set: material.mu: unknown key; did you mean \"material.friction\"?"));
     CHECK_THAT(override_error("run.wall_mode=top"), Contains("expected one of \"symmetric\", \"bottom-fixed\""));
-    CHECK_THAT(override_error("sample.spacing=0.01"), Contains("--set: run.dt:"));
 }
 
 TEST_CASE("validate checks a hand-built configuration", "[io][config]") {
@@ -328,4 +326,40 @@ TEST_CASE("every key is documented in docs/configuration.md with its unit", "[io
         INFO(k.name);
         CHECK_THAT(doc.str(), Contains("| `" + std::string(k.name) + "` | " + std::string(k.unit) + " |"));
     }
+}
+
+TEST_CASE("a law's [law] keys are parsed, range-checked, overridden and written back", "[experiment][config]") {
+    const std::vector<LawKey> keys{{"cohesion", "N/m^2", "attraction per unit contact length", 10.0, 0.0, 1e6},
+                                   {"rolling", "-", "rolling resistance", 0.0, 0.0, 1.0}};
+    const auto c = parse_config("[law]\ncohesion = 2.5\n", "law.toml", keys);
+    CHECK(c.law.get("cohesion") == 2.5);
+    CHECK(c.law.get("rolling") == 0.0);
+    CHECK_THROWS_WITH(c.law.get("nope"), Contains("law.nope"));
+    const std::string text = to_toml(c);
+    CHECK_THAT(text, Contains("[law]"));
+    CHECK(parse_config(text, "again", keys) == c);
+    auto d = c;
+    apply_override(d, "law.rolling=0.25");
+    CHECK(d.law.get("rolling") == 0.25);
+    CHECK_THROWS_WITH(apply_override(d, "law.cohesion=-1"), Contains("--set: law.cohesion: expected a value ≥ 0"));
+    CHECK_THROWS_WITH(parse_config("[law]\ncohesin = 1\n", "law.toml", keys),
+                      Contains("law.toml:2: law.cohesin: unknown key; did you mean \"law.cohesion\"?"));
+    std::size_t law_keys = 0;
+    for (const KeyInfo& k : config_keys(keys)) law_keys += k.name.starts_with("law.") ? 1U : 0U;
+    CHECK(law_keys == 2);
+}
+
+TEST_CASE("wall friction is its own key, \"same\" by default", "[experiment][config]") {
+    ExperimentConfig c;
+    CHECK_FALSE(c.material.wall_friction.has_value());
+    apply_override(c, "material.wall_friction=0.2");
+    REQUIRE(c.material.wall_friction.has_value());
+    CHECK(*c.material.wall_friction == 0.2);
+    CHECK(parse_config(to_toml(c), "again") == c);
+    apply_override(c, "material.wall_friction=same");
+    CHECK_FALSE(c.material.wall_friction.has_value());
+}
+
+TEST_CASE("a directory is not a configuration file", "[experiment][config]") {
+    CHECK_THROWS_WITH(load_config(GOUGE_SOURCE_DIR), Contains("is a directory; expected a TOML configuration file"));
 }

@@ -1,5 +1,6 @@
 // Integrators on the harmonic oscillator x'' = -ω² x, against their linear theory.
 #include <gouge/integrate/gear.hpp>
+#include <gouge/integrate/time_step.hpp>
 #include <gouge/integrate/verlet.hpp>
 
 #include <catch2/catch.hpp>
@@ -75,11 +76,62 @@ TEST_CASE("Gear5 reproduces the published numbers of the model notes", "[integra
 }
 
 TEST_CASE("Gear5 (c0 = 3/16) amplifies below 10 steps per contact duration", "[integrate][gear]") {
-  const double wh_limit = pi / gouge::Gear5::min_steps_per_contact;  // ωΔt at 10 steps per π/ω
+  const double wh_limit = pi / 10.0;  // ωΔt at 10 steps per π/ω
   CHECK(gear_spectral_radius(0.9 * wh_limit, 3.0 / 16.0) < 1.0);
   CHECK(gear_spectral_radius(1.1 * wh_limit, 3.0 / 16.0) > 1.0);
+  // the time-step rule's boundary is the same number, from Gear5::amplification()
+  CHECK(gouge::stability_boundary<gouge::Gear5>(0.0) == Approx(0.3130).epsilon(2e-3));
   // and the simulation agrees: 8 steps per contact duration (16 per period) grows
   CHECK(gear_energy_change_per_period(16, 3.0 / 16.0, 20) > 1e-4);
+}
+
+TEST_CASE("Gear5::amplification is the matrix of the test's own construction", "[integrate][gear]") {
+  for (const double h : {0.05, 0.2, 0.3}) {
+    const Eigen::MatrixXd m = gouge::Gear5::amplification(h, 0.0, {.gear_c0 = 3.0 / 16.0});
+    CHECK(m.eigenvalues().cwiseAbs().maxCoeff() == Approx(gear_spectral_radius(h, 3.0 / 16.0)).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("damping shrinks Gear's stability boundary far more than Verlet's", "[integrate][time_step]") {
+  // largest stable ωΔt at damping ratio ζ (spectral radius of the one-step map ≤ 1)
+  CHECK(gouge::stability_boundary<gouge::Gear5>(0.5) == Approx(0.1570).epsilon(3e-3));
+  CHECK(gouge::stability_boundary<gouge::Gear5>(1.0) == Approx(0.0809).epsilon(3e-3));
+  CHECK(gouge::stability_boundary<gouge::VelocityVerlet>(0.0) == Approx(2.0).epsilon(2e-3));
+  CHECK(gouge::stability_boundary<gouge::VelocityVerlet>(0.5) == Approx(0.8285).epsilon(3e-3));
+  // the boundary is where a damped oscillator integrated step by step stops decaying
+  const auto grows = [](double h, double zeta) {
+    gouge::VelocityVerlet v(1, 1.0);
+    v.set(0, 1.0, 0.0);
+    std::array<double, 1> a{};
+    for (int s = 0; s < 400; ++s) {
+      v.predict();
+      a[0] = -h * h * v.position(0) - 2.0 * zeta * h * v.velocity(0);
+      v.correct(a);
+    }
+    return std::abs(v.position(0)) + std::abs(v.velocity(0)) > 1.0;
+  };
+  const double b = gouge::stability_boundary<gouge::VelocityVerlet>(0.5);
+  CHECK_FALSE(grows(0.95 * b, 0.5));
+  CHECK(grows(1.05 * b, 0.5));
+}
+
+TEST_CASE("the time-step rule includes rotation and the dashpot", "[integrate][time_step]") {
+  // one bulk unit square: m = 1, I = 1/6, lever arm √2/2: the contact point is 4× lighter
+  const std::array<double, 2> m{1.0, 1.0}, inertia{1.0 / 6.0, 1.0 / 6.0}, r{std::sqrt(0.5), std::sqrt(0.5)};
+  const std::array<unsigned char, 2> bulk{1, 1};
+  const gouge::ContactMasses cm = gouge::lightest_contact(m, inertia, r, bulk);
+  CHECK(cm.m_eff == Approx(0.5));
+  CHECK(cm.m_point == Approx(0.125));
+  CHECK(cm.damping_gain == Approx(4.0));
+  const gouge::TimeStepLimit undamped = gouge::time_step_limit<gouge::VelocityVerlet>({400.0, 0.0, true}, cm);
+  CHECK(undamped.omega == Approx(std::sqrt(400.0 / 0.125)));
+  CHECK(undamped.max_dt == Approx(gouge::time_step_safety * 2.0 / undamped.omega).epsilon(2e-3));
+  // an overdamped dashpot: the rate γ = ν·gain sets the step, not the spring
+  const gouge::TimeStepLimit overdamped = gouge::time_step_limit<gouge::VelocityVerlet>({400.0, 1000.0, true}, cm);
+  CHECK(overdamped.damping_ratio > 1.0);
+  CHECK(overdamped.max_dt < 0.2 * undamped.max_dt);
+  // a law that states no bound is not checked
+  CHECK_FALSE(gouge::time_step_limit<gouge::Gear5>(gouge::StiffnessBound::unstated(), cm).checked);
 }
 
 TEST_CASE("Gear5 keeps a driven DOF on its imposed line", "[integrate][gear]") {

@@ -1,5 +1,7 @@
 // Writes VTK, .pvd and CSV files with contents known in closed form, for check_vtk.py and
 // check_plot_fig04.py. Usage: gouge_io_fixture OUTDIR
+#include <gouge/experiment/columns.hpp>
+#include <gouge/experiment/run_directory.hpp>
 #include <gouge/io/csv.hpp>
 #include <gouge/io/files.hpp>
 #include <gouge/io/vtk.hpp>
@@ -78,8 +80,8 @@ void write_vtk(const std::filesystem::path& dir) {
 
 /// A synthetic run: baseline K = 1e-5 J with two bursts, K0 = 1.2e-5 J, F_s/F_n dropping at each.
 void write_run(const std::filesystem::path& dir) {
-    prepare_output_dir(dir, ExistingRun::overwrite);
-    const auto cols = timeseries_columns();
+    gouge::experiment::prepare_output_dir(dir, gouge::experiment::ExistingRun::overwrite);
+    const auto cols = gouge::experiment::csv_columns(gouge::experiment::timeseries_columns);
     CsvWriter ts = CsvWriter::create(dir / "timeseries.csv", cols);
     const double rate = 1.25e-5;
     const double bursts[2][3] = {{0.005, 1e-2, 2e-4}, {0.012, 3e-3, 1e-4}};  // strain, height, width
@@ -108,9 +110,9 @@ void write_run(const std::filesystem::path& dir) {
         }
         ts.write_row(row);
     }
-    CsvWriter ev = CsvWriter::create(dir / "events.csv", event_columns());
+    CsvWriter ev = CsvWriter::create(dir / "events.csv", gouge::experiment::csv_columns(gouge::experiment::event_columns));
     for (const auto& b : bursts) {
-        std::vector<double> e(event_columns().size(), 1.0);
+        std::vector<double> e(gouge::experiment::event_columns.size(), 1.0);
         const double half = 3 * b[2];
         e[0] = (b[0] - half) / rate;  // start_time
         e[1] = (b[0] + half) / rate;  // end_time
@@ -130,7 +132,7 @@ int main(int argc, char** argv) {
     }
     try {
         const std::filesystem::path dir = argv[1];
-        prepare_output_dir(dir, ExistingRun::overwrite);
+        gouge::experiment::prepare_output_dir(dir, gouge::experiment::ExistingRun::overwrite);
         write_vtk(dir);
         write_run(dir / "run");
     } catch (const std::exception& e) {

@@ -3,7 +3,6 @@
 #include <gouge/io/csv.hpp>
 #include <gouge/io/files.hpp>
 #include <gouge/io/progress.hpp>
-#include <gouge/io/summary.hpp>
 #include <gouge/io/vtk.hpp>
 
 #include <catch2/catch.hpp>
@@ -46,58 +45,6 @@ std::vector<std::string> lines_of(const fs::path& path) {
 }
 
 }  // namespace
-
-TEST_CASE("prepare_output_dir creates, refuses, overwrites and resumes", "[io][files]") {
-    const fs::path base = scratch("outdir");
-    const fs::path dir = base / "a" / "b";
-    prepare_output_dir(dir, ExistingRun::refuse);
-    CHECK(fs::is_directory(dir));
-    CHECK(file_count(dir) == 0);  // the write probe is gone
-    CHECK_THROWS_WITH(prepare_output_dir(dir, ExistingRun::resume), Contains("holds no run to resume"));
-    CHECK_THROWS_WITH(prepare_output_dir(base / "nope", ExistingRun::resume), Contains("no such directory to resume"));
-
-    write_file_atomic(dir / "config.toml", "x");
-    write_file_atomic(dir / "notes.txt", "mine");
-    CHECK_THROWS_WITH(prepare_output_dir(dir, ExistingRun::refuse),
-                      Contains(dir.string() + ": already holds a run (config.toml); use --resume"));
-    CHECK_NOTHROW(prepare_output_dir(dir, ExistingRun::resume));
-    const RunPaths paths(dir);
-    fs::create_directories(paths.snapshots);
-    write_file_atomic(paths.dir / RunPaths::particles_snapshot(1200), "old");
-    prepare_output_dir(dir, ExistingRun::overwrite);
-    CHECK(!fs::exists(paths.config));
-    CHECK(!fs::exists(paths.snapshots));
-    CHECK(fs::exists(dir / "notes.txt"));  // only the run's own files go
-    CHECK(RunPaths::contacts_snapshot(42) == "snapshots/contacts_0000000042.vtp");
-    for (const fs::path& p : {paths.config, paths.timeseries, paths.events, paths.summary, paths.checkpoint, paths.pvd}) {
-        write_file_atomic(p, "x");  // each of them marks the directory as holding a run
-        CHECK_THROWS_WITH(prepare_output_dir(dir, ExistingRun::refuse), Contains(p.filename().string()));
-        fs::remove(p);
-    }
-
-    write_file_atomic(base / "file", "x");
-    CHECK_THROWS_WITH(prepare_output_dir(base / "file", ExistingRun::refuse), Contains("exists and is not a directory"));
-    CHECK_THROWS_WITH(prepare_output_dir(base / "file" / "sub", ExistingRun::refuse),
-                      Contains("cannot create the output directory"));
-}
-
-TEST_CASE("prepare_output_dir refuses an unwritable directory", "[io][files]") {
-    const fs::path dir = scratch("readonly");
-    fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
-    const bool root_bypasses = ::access(dir.c_str(), W_OK) == 0;
-    if (!root_bypasses) {
-        CHECK_THROWS_WITH(prepare_output_dir(dir, ExistingRun::refuse),
-                          Contains(dir.string() + ": the output directory is not writable: Permission denied"));
-        CHECK_THROWS_WITH(write_file_atomic(dir / "f.txt", "x"), Contains("cannot create a temporary file"));
-    } else {
-        WARN("running as root: permissions are not enforced, unwritable-directory check skipped");
-    }
-    fs::permissions(dir, fs::perms::owner_all);
-    // Not writable even for root: procfs.
-    CHECK_THROWS_WITH(prepare_output_dir("/proc", ExistingRun::refuse), Contains("/proc: the output directory is not writable"));
-    CHECK_THROWS_WITH(prepare_output_dir("/proc/gouge-cannot-be-here", ExistingRun::refuse),
-                      Contains("/proc/gouge-cannot-be-here: cannot create the output directory"));
-}
 
 TEST_CASE("write_file_atomic replaces whole files and leaves nothing on failure", "[io][files]") {
     const fs::path dir = scratch("atomic");
@@ -149,7 +96,8 @@ TEST_CASE("CSV: header with units, exact numbers, checks", "[io][csv]") {
 
 TEST_CASE("CSV: resume truncates to the checkpointed position", "[io][csv]") {
     const fs::path dir = scratch("csv_resume");
-    const auto cols = timeseries_columns();
+    const std::vector<Column> cols{{"time", "s", "t"}, {"kinetic_energy", "J/m", "K"}, {"strain", "-", "gamma"}};
+    const std::vector<Column> other{{"start_time", "s", "t_a"}, {"end_time", "s", "t_e"}, {"duration", "s", "d"}};
     std::vector<double> row(cols.size());
     auto fill = [&](double x) {
         for (std::size_t i = 0; i < row.size(); ++i) row[i] = x + static_cast<double>(i);
@@ -187,67 +135,11 @@ TEST_CASE("CSV: resume truncates to the checkpointed position", "[io][csv]") {
     CHECK(read_file(dir / "ts.csv") == read_file(dir / "ref.csv"));
     CHECK(read_file(dir / "ts.csv").starts_with(expected));
 
-    CHECK_THROWS_WITH(CsvWriter::resume(dir / "ts.csv", event_columns(), at),
+    CHECK_THROWS_WITH(CsvWriter::resume(dir / "ts.csv", other, at),
                       Contains("ts.csv: the header differs from the columns this program writes"));
     CHECK_THROWS_WITH(CsvWriter::resume(dir / "ts.csv", cols, CsvPosition{1u << 30, 9}),
                       Contains("the checkpoint expects at least 1073741824"));
     CHECK_THROWS_WITH(CsvWriter::resume(dir / "gone.csv", cols, at), Contains("gone.csv: cannot reopen to resume"));
-}
-
-TEST_CASE("the standard column sets hold the DESIGN.md names", "[io][csv]") {
-    auto names = [](const std::vector<Column>& cols) {
-        std::vector<std::string> n;
-        for (const auto& c : cols) n.push_back(c.name);
-        return n;
-    };
-    const auto ts = names(timeseries_columns());
-    for (const char* n : {"time", "strain", "kinetic_energy", "k0", "shear_force", "normal_force", "stored_energy",
-                          "sliding_fraction", "rotational_energy", "friction_ratio", "shear_stress", "coordination"}) {
-        CHECK(std::find(ts.begin(), ts.end(), n) != ts.end());
-    }
-    const auto ev = names(event_columns());
-    for (const char* n : {"start_time", "end_time", "start_strain", "duration", "released_energy",
-                          "peak_kinetic_energy", "end_strain", "stress_drop", "stored_energy_drop",
-                          "sliding_fraction_before"}) {
-        CHECK(std::find(ev.begin(), ev.end(), n) != ev.end());
-    }
-}
-
-TEST_CASE("TimeseriesRow and EventRow fill their columns by name", "[io][csv]") {
-    auto value_of = [](const std::vector<Column>& cols, const auto& values, const std::string& name) {
-        REQUIRE(cols.size() == values.size());
-        for (std::size_t i = 0; i < cols.size(); ++i) {
-            if (cols[i].name == name) return values[i];
-        }
-        FAIL("no column " << name);
-        return 0.0;
-    };
-    TimeseriesRow t;
-    t.time = 1, t.strain = 2, t.kinetic_energy = 3, t.k0 = 4, t.shear_force = 5, t.normal_force = 6;
-    t.stored_energy = 7, t.sliding_fraction = 8, t.step = 9, t.rotational_energy = 10, t.shear_force_bottom = 11;
-    t.shear_force_top = 12, t.normal_force_bottom = 13, t.normal_force_top = 14, t.friction_ratio = 15;
-    t.shear_stress = 16, t.normal_stress = 17, t.coordination = 18, t.contacts = 19;
-    const auto tc = timeseries_columns();
-    const auto tv = t.values();
-    double k = 0;
-    for (const char* name : {"time", "strain", "kinetic_energy", "k0", "shear_force", "normal_force", "stored_energy",
-                             "sliding_fraction", "step", "rotational_energy", "shear_force_bottom", "shear_force_top",
-                             "normal_force_bottom", "normal_force_top", "friction_ratio", "shear_stress",
-                             "normal_stress", "coordination", "contacts"}) {
-        CHECK(value_of(tc, tv, name) == ++k);
-    }
-    EventRow e;
-    e.start_time = 1, e.end_time = 2, e.start_strain = 3, e.duration = 4, e.released_energy = 5;
-    e.peak_kinetic_energy = 6, e.end_strain = 7, e.stress_drop = 8, e.stored_energy_drop = 9;
-    e.sliding_fraction_before = 10, e.samples = 11;
-    const auto ec = event_columns();
-    const auto ev = e.values();
-    k = 0;
-    for (const char* name : {"start_time", "end_time", "start_strain", "duration", "released_energy",
-                             "peak_kinetic_energy", "end_strain", "stress_drop", "stored_energy_drop",
-                             "sliding_fraction_before", "samples"}) {
-        CHECK(value_of(ec, ev, name) == ++k);
-    }
 }
 
 namespace {
@@ -417,36 +309,6 @@ TEST_CASE("fnv1a64 matches the published test vectors", "[io][archive]") {
     CHECK(h("") == 0xcbf29ce484222325ULL);
     CHECK(h("a") == 0xaf63dc4c8601ec8cULL);
     CHECK(h("foobar") == 0x85944171f73967e8ULL);
-}
-
-TEST_CASE("summary.json holds the contract keys and the parameters", "[io][summary]") {
-    const fs::path dir = scratch("summary");
-    RunSummary s;
-    s.steps = 960000;
-    s.wall_seconds = 64.0;
-    s.steps_per_second = 15000.0;
-    s.n_particles = 256;
-    s.n_wall = 32;
-    s.contacts_per_particle = 4.25;
-    s.n_events = 7;
-    s.completed = true;
-    s.extra = {{"nan_value", std::numeric_limits<double>::quiet_NaN()}, {"k0_mean", 1.5e-6}};
-    gouge::io::ExperimentConfig c;
-    c.material.friction = 5.0;
-    write_summary(dir / "summary.json", s, c);
-    const auto j = nlohmann::json::parse(read_file(dir / "summary.json"));
-    CHECK(j["steps"] == 960000);
-    CHECK(j["wall_seconds"] == 64.0);
-    CHECK(j["steps_per_second"] == 15000.0);
-    CHECK(j["n_particles"] == 256);
-    CHECK(j["contacts_per_particle"] == 4.25);
-    CHECK(j["n_events"] == 7);
-    CHECK(j["completed"] == true);
-    CHECK(j["nan_value"].is_null());
-    CHECK(j["k0_mean"] == 1.5e-6);
-    CHECK(j["version"].is_string());
-    CHECK(j["parameters"]["material"]["friction"] == 5.0);
-    CHECK(j["parameters"]["run"]["integrator"] == "gear5");
 }
 
 TEST_CASE("VTK documents check their inputs; .pvd round-trips", "[io][vtk]") {

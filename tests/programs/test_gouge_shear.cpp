@@ -1,7 +1,7 @@
 // End-to-end tests of gouge-shear: a short run (files, columns, JSON keys, no NaN, events equal to
 // the batch detector on the written series), each configuration error (clear message, non-zero
 // exit, nothing written), and exact resume after SIGKILL.
-#include <gouge/io/config.hpp>
+#include <gouge/experiment/config.hpp>
 #include <gouge/stats/avalanche.hpp>
 
 #include <catch2/catch.hpp>
@@ -99,7 +99,7 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
     CHECK(fs::is_regular_file(dir / f));
 
   // config.toml is the fully resolved configuration
-  const auto cfg = gouge::io::load_config(dir / "config.toml");
+  const auto cfg = gouge::experiment::load_config(dir / "config.toml");
   CHECK(cfg.sample.nx == 8);
   CHECK(cfg.run.steps == 8000);
   CHECK(cfg.run.shear_rate == 1.25e-3);
@@ -227,7 +227,7 @@ TEST_CASE("gouge-shear: --set and --steps are checked together") {
   const Run r = run(small + " --set run.strain=1e-9 --steps 100 --out " + dir.string());
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
-  const auto cfg = gouge::io::load_config(dir / "config.toml");
+  const auto cfg = gouge::experiment::load_config(dir / "config.toml");
   CHECK(cfg.run.steps == 100);
   CHECK(cfg.run.shear_rate == 1.25e-3);
   CHECK(read_table(dir / "timeseries.csv").rows.size() == 5);
@@ -336,5 +336,5 @@ TEST_CASE("gouge-shear: a run killed with SIGKILL and resumed equals the uninter
   REQUIRE(run(small + " --steps 6000 --out " + whole.string()).status == 0);
   CHECK(slurp(part / "timeseries.csv") == slurp(whole / "timeseries.csv"));
   CHECK(slurp(part / "events.csv") == slurp(whole / "events.csv"));
-  CHECK(gouge::io::load_config(part / "config.toml") == gouge::io::load_config(whole / "config.toml"));
+  CHECK(gouge::experiment::load_config(part / "config.toml") == gouge::experiment::load_config(whole / "config.toml"));
 }

@@ -234,13 +234,55 @@ TEST_CASE("momentum is conserved in a periodic box without walls", "[sim][conser
 TEST_CASE("time-step guard says which dt would do", "[sim][guard]") {
   const Sample s = gouge::sample::generate({});
   gouge::SimulationParameters p;
-  p.dt = 0.05;  // ~7 steps per contact of the lightest pair
-  CHECK_THROWS_WITH((gouge::Simulation<>(s, p)), Catch::Contains("use run.dt <="));
-  const gouge::Simulation<gouge::DefaultLaw, gouge::VelocityVerlet> verlet(s, p);  // Verlet is stable here
-  CHECK(verlet.shortest_contact_duration() / p.dt > gouge::VelocityVerlet::min_steps_per_contact);
+  p.dt = 0.005;  // the paper's Δt: Gear5 at 0.82-0.98 of its boundary for the fastest (rotational) mode
+  CHECK_THROWS_WITH((gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>(s, p)), Catch::Contains("use run.dt <="));
+  const gouge::Simulation<gouge::DefaultLaw, gouge::VelocityVerlet> verlet(s, p);  // Verlet is well inside
+  CHECK(verlet.time_step_limit().checked);
+  CHECK(p.dt < 0.5 * verlet.time_step_limit().max_dt);
+  p.dt = 0.0025;
+  const gouge::Simulation<gouge::DefaultLaw, gouge::Gear5> gear(s, p);
+  CHECK(p.dt <= gear.time_step_limit().max_dt);
+  // the message names the Δt that would do, and that Δt passes
   p.dt = 0.005;
-  const gouge::Simulation<> gear(s, p);
-  CHECK(gear.shortest_contact_duration() / p.dt > 10.0);
+  try {
+    gouge::Simulation<gouge::DefaultLaw, gouge::Gear5> refused(s, p);
+    FAIL("no refusal");
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    const auto at = m.find("use run.dt <= ");
+    REQUIRE(at != std::string::npos);
+    p.dt = std::stod(m.substr(at + 14)) * (1 - 1e-3);
+    CHECK_NOTHROW(gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>(s, p));
+  }
+}
+
+namespace {
+/// A user's law whose stiffness is named otherwise than kn: the guard must still see it.
+struct HertzLikeLaw {
+  struct History {
+    double unused = 0;
+  };
+  double stiffness = 4.0e4;  ///< N/m: 100× the paper's
+  [[nodiscard]] gouge::ContactResult<History> evaluate(const gouge::ContactInput& in, const History& h) const noexcept {
+    gouge::ContactResult<History> r;
+    r.fn = -stiffness * in.delta;
+    r.energy = 0.5 * stiffness * in.delta * in.delta;
+    r.history = h;
+    return r;
+  }
+  [[nodiscard]] gouge::StiffnessBound stiffness_bound() const noexcept { return {stiffness, 0.0, true}; }
+};
+static_assert(gouge::ContactLaw<HertzLikeLaw>);
+}  // namespace
+
+TEST_CASE("a user law's stiffness under any name is refused above its time step", "[sim][guard]") {
+  const Sample s = gouge::sample::generate({});
+  gouge::SimulationParameters p;
+  p.dt = 0.005;
+  CHECK_THROWS_WITH((gouge::Simulation<HertzLikeLaw, gouge::VelocityVerlet>(s, p, HertzLikeLaw{})),
+                    Catch::Contains("use run.dt <="));
+  p.dt = 0.0005;
+  CHECK_NOTHROW(gouge::Simulation<HertzLikeLaw, gouge::VelocityVerlet>(s, p, HertzLikeLaw{}));
 }
 
 TEST_CASE("a period too narrow for the minimum image is refused", "[sim][guard]") {
@@ -300,10 +342,12 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   const Sample s = gouge::sample::generate({});
   gouge::SimulationParameters p;
   p.shear_rate = 1e-3;  // fast, to see contacts change within a short test
+  const std::uint64_t per = std::is_same_v<TestType, gouge::Gear5> ? 2 : 1;  // the same time at Gear's stable Δt
+  p.dt /= static_cast<double>(per);
   using Sim = gouge::Simulation<gouge::DefaultLaw, TestType>;
   Sim a(s, p), b(s, p);
-  a.run(600);
-  b.run(600);
+  a.run(600 * per);
+  b.run(600 * per);
   CHECK(trajectory_hash(a) == trajectory_hash(b));
 
   // checkpoint after 600 steps, restore into a fresh simulation, continue both
@@ -313,8 +357,8 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   gouge::MemoryReader r(w.bytes());
   c.serialize(r);
   CHECK(r.done());
-  a.run(400);
-  c.run(400);
+  a.run(400 * per);
+  c.run(400 * per);
   CHECK(trajectory_hash(a) == trajectory_hash(c));
   CHECK(a.observe().stored_energy == c.observe().stored_energy);
   const auto o = a.observe();
@@ -344,7 +388,7 @@ TEST_CASE("the separations kept between steps change nothing: forgetting them ev
   const Sample s = gouge::sample::generate({});
   gouge::SimulationParameters p;
   p.shear_rate = 1e-3;
-  using Sim = gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>;
+  using Sim = gouge::Simulation<>;
   Sim a(s, p), b(s, p);
   const auto record_bits = [](const Sim& sim) {
     std::vector<double> v;
@@ -399,18 +443,10 @@ TEST_CASE("K0: profile and affine estimates on prescribed velocity fields", "[si
   CHECK(sim.observe().profile_samples == 0);
 }
 
-TEST_CASE("with_default_simulation picks the integrator named in the parameters", "[sim][api]") {
-  gouge::sample::SampleOptions so;
-  so.nx = 6;
-  so.ny = 6;
-  const Sample s = gouge::sample::generate(so);
-  gouge::SimulationParameters p;
+TEST_CASE("with_integrator turns the integrator's name into its type", "[sim][api]") {
   for (const char* name : {"gear5", "verlet"}) {
-    p.integrator_kind = gouge::integrator_kind_from_string(name);
-    const std::string used = gouge::with_default_simulation(s, p, [](auto& sim) {
-      sim.run(10);
-      return std::string(std::remove_cvref_t<decltype(sim)>::integrator_type::name);
-    });
+    const std::string used = gouge::with_integrator(gouge::integrator_kind_from_string(name),
+                                                    []<class I>(std::type_identity<I>) { return std::string(I::name); });
     CHECK(used == name);
   }
   CHECK_THROWS_WITH(gouge::integrator_kind_from_string("rk4"), Catch::Contains("run.integrator"));

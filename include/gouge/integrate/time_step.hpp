@@ -84,7 +84,7 @@ template <Integrator Integ>
 [[nodiscard]] double stability_boundary(double zeta, const IntegratorOptions& options = {}) {
   const auto stable = [&](double h) {
     const Eigen::MatrixXd m = Integ::amplification(h, 2.0 * zeta * h, options);
-    return m.eigenvalues().cwiseAbs().maxCoeff() <= 1.0 + 1e-6;  // a Jordan block at h → 0 costs √ε
+    return m.eigenvalues().cwiseAbs().maxCoeff() <= 1.0 + 1e-12;
   };
   double lo = 1e-3, hi = lo;
   while (hi < 10.0 && stable(hi)) {

@@ -56,6 +56,9 @@ struct SampleOptions {
   double orientation_deg = 0;    ///< direction θ0 of the long axes from x: H = 0, V = 90 (degrees)
   std::uint64_t seed = 1;        ///< seed of the std::mt19937_64 that places the lattice seeds
   double shrink = 1.0;           ///< scale each cell by this factor about its centroid, (0, 1]; 1 = off
+
+  /// Field-wise equality.
+  friend bool operator==(const SampleOptions&, const SampleOptions&) = default;
 };
 
 /// What generate() measured on the sample it made.

@@ -84,7 +84,7 @@ struct ContactRecord {
 };
 
 /// A shear simulation of polygons with contact law Law and integrator Integ.
-template <ContactLaw Law = DefaultLaw, Integrator Integ = Gear5>
+template <ContactLaw Law = DefaultLaw, Integrator Integ = VelocityVerlet>
 class Simulation {
  public:
   using law_type = Law;                   ///< the contact law
