@@ -45,7 +45,8 @@ TEST_CASE("resolve_damping names the offending key", "[contact][damping]") {
   p.restitution_n = 0.0;
   CHECK_THROWS_WITH(gouge::resolve_damping(p, 1.0), Catch::Contains("material.restitution_n"));
   p = {};
-  p.damping_n = 2.5;  // overrides restitution_n
+  p.damping = gouge::Damping::rate;  // ν_n given directly: restitution_n unused
+  p.damping_n = 2.5;
   CHECK(gouge::resolve_damping(p, 1.0).nu_n == 2.5);
 }
 

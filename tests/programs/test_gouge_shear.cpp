@@ -202,6 +202,10 @@ TEST_CASE("gouge-shear: configuration errors name the key, exit non-zero and wri
       {typo_file.string(), "run.dt"},
       {"--steps 10 --strain 0.1", "excludes"},
       {"--steps 0", "--steps"},
+      {"--steps -5", "--steps: expected a positive number of steps, got -5"},
+      {"--set run.integrator=gear5", "use run.dt <="},  // Gear5 at the default Δt: the time-step rule
+      {"--set material.damping=rate --set material.damping_n=1000", "use run.dt <="},  // overdamped dashpot
+      {GOUGE_SOURCE_DIR, "is a directory"},
       {"/nonexistent/exp.toml", "/nonexistent/exp.toml"},
   };
   for (const auto& c : cases) {
@@ -223,7 +227,7 @@ TEST_CASE("gouge-shear: --set and --steps are checked together") {
   fs::remove_all(dir);
   const Run alone = run(small + " --set run.strain=1e-9 --out " + dir.string());
   CHECK(alone.status == 2);
-  CHECK(alone.err.find("run.strain: the run has no step") != std::string::npos);
+  CHECK(alone.err.find("run.strain: strain 1e-09 at run.shear_rate") != std::string::npos);
   const Run r = run(small + " --set run.strain=1e-9 --steps 100 --out " + dir.string());
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
@@ -337,4 +341,35 @@ TEST_CASE("gouge-shear: a run killed with SIGKILL and resumed equals the uninter
   CHECK(slurp(part / "timeseries.csv") == slurp(whole / "timeseries.csv"));
   CHECK(slurp(part / "events.csv") == slurp(whole / "events.csv"));
   CHECK(gouge::experiment::load_config(part / "config.toml") == gouge::experiment::load_config(whole / "config.toml"));
+}
+
+TEST_CASE("gouge-shear: a resume with nothing left to do says so and changes no file") {
+  const fs::path dir = work / "done";
+  fs::remove_all(dir);
+  REQUIRE(run(small + " --steps 2000 --out " + dir.string()).status == 0);
+  const std::string config = slurp(dir / "config.toml"), summary = slurp(dir / "summary.json");
+  const Run again = run("--resume " + dir.string() + " --steps 1000");
+  CHECK(again.status == 0);
+  CHECK(again.out.find("nothing to do") != std::string::npos);
+  CHECK(slurp(dir / "config.toml") == config);
+  CHECK(slurp(dir / "summary.json") == summary);
+}
+
+TEST_CASE("gouge-shear: a run stopped before its first checkpoint resumes from the start") {
+  const fs::path ref = work / "early_ref", cut = work / "early_cut";
+  fs::remove_all(ref);
+  fs::remove_all(cut);
+  REQUIRE(run(small + " --steps 3000 --out " + ref.string()).status == 0);
+  REQUIRE(run(small + " --steps 3000 --out " + cut.string()).status == 0);
+  // as if killed before the first checkpoint: only the configuration and partial tables exist
+  fs::remove(cut / "checkpoint.bin");
+  fs::remove(cut / "summary.json");
+  std::ofstream(cut / "timeseries.csv", std::ios::trunc) << "time\n";
+  std::ofstream(cut / "summary.json.tmp.123.0") << "{";
+  const Run resumed = run("--resume " + cut.string());
+  CAPTURE(resumed.err);
+  REQUIRE(resumed.status == 0);
+  CHECK(slurp(cut / "timeseries.csv") == slurp(ref / "timeseries.csv"));
+  CHECK(slurp(cut / "events.csv") == slurp(ref / "events.csv"));
+  CHECK_FALSE(fs::exists(cut / "summary.json.tmp.123.0"));  // stale temporaries are removed
 }
