@@ -31,7 +31,7 @@ gouge::testing::CheckLawOptions cone(double mu, std::optional<double> mu_wall = 
 }
 
 /// A law that is the default law but for one defect, named by `Defect`.
-enum class Defect { counter, negative_energy, cone, understated, unstated, frame, couple, nan };
+enum class Defect { counter, negative_energy, cone, understated, unstated, bad_bound, frame, couple, nan };
 
 template <Defect D>
 struct Broken {
@@ -54,6 +54,7 @@ struct Broken {
   [[nodiscard]] StiffnessBound stiffness_bound() const noexcept {
     if constexpr (D == Defect::understated) return {0.5 * law.normal.kn, law.normal.nu_n, true};
     if constexpr (D == Defect::unstated) return StiffnessBound::unstated();
+    if constexpr (D == Defect::bad_bound) return {-1.0, law.normal.nu_n, true};
     return law.stiffness_bound();
   }
 };
@@ -136,6 +137,12 @@ TEST_CASE("each broken law is caught for its own reason", "[contact][check_law]"
     REQUIRE(rep.remarks.size() == 1);
     CHECK_THAT(rep.remarks[0], Contains("unstated"));
     CHECK_THAT(rep.summary(), Contains("(unstated)"));
+  }
+  SECTION("a stated bound that is no bound") {
+    const CheckLawReport rep = check_law(Broken<Defect::bad_bound>{});
+    CHECK(rep.stiffness > 0);
+    CHECK(rep.first_failure == "stiffness: the stated bound (k = -1, nu = " + gouge::testing::detail::number(base.normal.nu_n) +
+                                   ") is not finite and >= 0");
   }
   SECTION("a force that depends on which body is i") {
     const CheckLawReport rep = check_law(Broken<Defect::frame>{});

@@ -178,8 +178,9 @@ template <ContactLaw L>
   std::size_t k = 0;  // the case in progress, for the messages
   int steps = 0;
   ContactInput in;
+  bool in_case = false;  // whether a failure concerns the case in progress
   const auto fail = [&](std::size_t& counter, const std::string& what) {
-    if (rep.failures() == 0) rep.first_failure = what + ", " + detail::describe(k, in, steps);
+    if (rep.failures() == 0) rep.first_failure = in_case ? what + ", " + detail::describe(k, in, steps) : what;
     ++counter;
   };
   if (!bound.stated) {
@@ -202,6 +203,7 @@ template <ContactLaw L>
     return std::memcmp(&a, &b, sizeof(H)) == 0 || detail::same_outputs(evaluate(next, a), evaluate(next, b));
   };
 
+  in_case = true;
   for (k = 0; k < options.cases; ++k) {
     detail::CheckRng rng(options.seed * 0x2545f4914f6cdd1dULL + k);
     // the contact checked
