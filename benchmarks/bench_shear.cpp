@@ -4,8 +4,9 @@
 //   bench_shear --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Counters: steps_per_s, contacts_per_particle, and the share of each phase of the step.
-// BM_ShearSteady: the 16 × 16 Gear5 step after a transient five times longer, which the contact
-// network has left (the figure to quote for steady shear; BM_Shear's rows compare builds).
+// BM_ShearSteady: the 16 × 16 step after a transient five times longer, which the contact network
+// has left (the figure to quote for steady shear: Verlet is the default integrator; BM_Shear's
+// rows compare builds).
 // BM_OverlapContacts: overlap() alone on the sheared 16 × 16 sample's contacts (the step's own pairs).
 #include <gouge/boundary/shear_cell.hpp>
 #include <gouge/geometry/box.hpp>
@@ -41,6 +42,11 @@ gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n, std::uint64_t transi
     // is set by the contact network; the faster rate only rebuilds the Verlet list more often
     // (about every 400 steps), so the paper's rate runs slightly faster.
     p.shear_rate = 1.25e-3;
+    // Gear5 at the paper's Δt = 0.005 s is refused by the time-step rule for experiments (its
+    // fastest rotational mode sits at 0.82-0.98 of the stability boundary); the rows keep it so
+    // that the cost of a step compares with earlier builds. The work of a step does not depend
+    // on which integrator moves the particles.
+    p.check_time_step = false;
     slot = std::make_unique<gouge::Simulation<gouge::DefaultLaw, Integ>>(gouge::sample::generate(so), p);
     slot->run(transient);
   }
@@ -73,8 +79,9 @@ void BM_Shear(benchmark::State& state) {
   time_steps(state, sheared<Integ>(static_cast<int>(state.range(0))), state.range(1) != 0);
 }
 
+template <class Integ>
 void BM_ShearSteady(benchmark::State& state) {
-  time_steps(state, sheared<gouge::Gear5>(static_cast<int>(state.range(0)), steady_transient_steps), false);
+  time_steps(state, sheared<Integ>(static_cast<int>(state.range(0)), steady_transient_steps), false);
 }
 
 /// One step behind a call that is never inlined, so that callgrind counts exactly the timed steps
@@ -127,6 +134,7 @@ void BM_OverlapContacts(benchmark::State& state) {
 // Args: {lattice size, phase timing}
 BENCHMARK(BM_Shear<gouge::Gear5>)->Args({16, 0})->Args({32, 0})->Args({16, 1})->Args({32, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Shear<gouge::VelocityVerlet>)->Args({16, 0})->Args({32, 0})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ShearSteady)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShearSteady<gouge::Gear5>)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShearSteady<gouge::VelocityVerlet>)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearStep)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverlapContacts)->Arg(16);

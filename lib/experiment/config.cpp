@@ -316,6 +316,8 @@ const std::vector<Field>& base_schema() {
                [](auto& c) -> auto& { return c.run.wall_mode; }),
         number("run.skin", "-", "Verlet-list skin in units of the mean cell size l (speed only)", positive,
                [](auto& c) -> auto& { return c.run.skin; }),
+        choice("run.time_step_check", "\"on\": refuse a run.dt above the time-step rule's bound; \"off\": run it with a warning (convergence studies)",
+               Names<bool, 2>{{{"on", true}, {"off", false}}}, [](auto& c) -> auto& { return c.run.check_time_step; }),
 
         integer("output.timeseries_every", "steps", "steps between rows of timeseries.csv", 1, max_i64,
                 [](auto& c) -> auto& { return c.output.timeseries_every; }),

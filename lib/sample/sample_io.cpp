@@ -1,5 +1,5 @@
 // Sample measurement, validation and the text file format of docs/samples.md.
-#include "atomic_write.hpp"
+#include <gouge/io/files.hpp>
 
 #include <gouge/geometry/overlap.hpp>
 #include <gouge/sample/sample.hpp>
@@ -203,7 +203,7 @@ void write_sample(const Sample& s, const std::filesystem::path& path) {
     for (const Vec2& v : s.cells[k]) text += fmt::format(" {:.17g} {:.17g}", v.x(), v.y());
     text += '\n';
   }
-  detail::write_atomically(path, text);
+  io::write_file_atomic(path, text);
 }
 
 Sample read_sample(const std::filesystem::path& path) {
@@ -312,30 +312,4 @@ Sample read_sample(const std::filesystem::path& path) {
   return s;
 }
 
-namespace detail {
-
-void write_atomically(const std::filesystem::path& path, std::string_view content) {
-  std::filesystem::path tmp = path;
-  tmp += ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error(fmt::format("{}: writing failed", path.string()));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error(fmt::format("{}: cannot move the finished file into place: {}", path.string(), ec.message()));
-  }
-}
-
-}  // namespace detail
 }  // namespace gouge::sample

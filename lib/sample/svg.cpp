@@ -1,5 +1,5 @@
 // SVG drawing of a sample.
-#include "atomic_write.hpp"
+#include <gouge/io/files.hpp>
 
 #include <gouge/sample/svg.hpp>
 
@@ -36,7 +36,7 @@ std::string to_svg(const Sample& s, double ppm) {
 }
 
 void write_svg(const Sample& s, const std::filesystem::path& path, double ppm) {
-  detail::write_atomically(path, to_svg(s, ppm));
+  io::write_file_atomic(path, to_svg(s, ppm));
 }
 
 }  // namespace gouge::sample

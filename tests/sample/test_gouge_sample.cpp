@@ -82,5 +82,5 @@ TEST_CASE("gouge-sample refuses bad options with a message and writes nothing") 
   REQUIRE(missing.err.find("--out") != std::string::npos);
   const ProgramResult unwritable = run("--out " + (dir / "no" / "such" / "dir.txt").string());
   REQUIRE(unwritable.status != 0);
-  REQUIRE(unwritable.err.find("cannot write") != std::string::npos);
+  REQUIRE(unwritable.err.find("cannot create a temporary file") != std::string::npos);
 }

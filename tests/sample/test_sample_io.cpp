@@ -129,7 +129,7 @@ TEST_CASE("writing refuses an invalid sample and never leaves a partial file") {
   REQUIRE_THROWS_WITH(gouge::sample::write_sample(s, p), Contains("particle 3"));
   REQUIRE_FALSE(fs::exists(p));
   const fs::path nowhere = scratch("no_dir") / "deeper" / "out.txt";
-  REQUIRE_THROWS_WITH(gouge::sample::write_sample(gouge::sample::generate({}), nowhere), Contains("cannot write"));
+  REQUIRE_THROWS_WITH(gouge::sample::write_sample(gouge::sample::generate({}), nowhere), Contains("cannot create a temporary file"));
   REQUIRE_FALSE(fs::exists(nowhere));
 }
 

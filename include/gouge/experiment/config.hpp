@@ -67,6 +67,9 @@ struct RunConfig {
   GearC0 gear_c0 = GearC0::three_sixteenths;  ///< Gear corrector c0
   WallMode wall_mode = WallMode::symmetric;   ///< wall motion
   double skin = 0.1;                          ///< Verlet-list skin in units of the mean cell size ℓ
+  /// Refuse a Δt above the time-step rule's bound (integrate/time_step.hpp); false runs it anyway,
+  /// with a warning: for convergence studies that must show what the rule prevents.
+  bool check_time_step = true;
 
   /// Field-wise equality.
   friend bool operator==(const RunConfig&, const RunConfig&) = default;

@@ -67,6 +67,7 @@ struct Request {
   p.integrator.gear_c0 = c.run.gear_c0 == GearC0::three_sixteenths ? 3.0 / 16.0 : 3.0 / 20.0;
   p.skin = c.run.skin;
   p.profile_bins = c.events.profile_bins;
+  p.check_time_step = c.run.check_time_step;
   return p;
 }
 
@@ -156,6 +157,9 @@ class Driver {
     if (!sim_.time_step_limit().checked)
       std::fprintf(stderr, "%s: warning: the contact law states no stiffness bound; run.dt is not checked\n",
                    program_.c_str());
+    else if (cfg_.run.dt > sim_.time_step_limit().max_dt)
+      std::fprintf(stderr, "%s: warning: run.dt = %g s exceeds the time-step rule's %g s (run.time_step_check = \"off\")\n",
+                   program_.c_str(), cfg_.run.dt, sim_.time_step_limit().max_dt);
     return loop();
   }
 
