@@ -15,10 +15,11 @@ namespace {
 std::string key_list(const Program& program, std::span<const LawKey> law_keys) {
   std::string s = "\nConfiguration keys (TOML tables; --set table.key=value):\n";
   for (const auto& k : config_keys(law_keys)) s += fmt::format("  {:<34} [{}] {}\n", k.name, k.unit, k.meaning);
-  s += fmt::format("\nExit status: 0 done, 1 file error, 2 bad command line or configuration (nothing written),\n"
-                   "3 simulation failure (state saved). See docs/shear.md; {} writes timeseries.csv, events.csv,\n"
-                   "summary.json, config.toml, VTK snapshots and checkpoints into --out DIR.\n",
-                   program.name);
+  s += fmt::format(
+      "\nExit status: 0 done, 1 file error, 2 bad command line or configuration (nothing written),\n"
+      "3 simulation failure (state saved). See docs/shear.md; {} writes timeseries.csv, events.csv,\n"
+      "summary.json, config.toml, VTK snapshots and checkpoints into --out DIR.\n",
+      program.name);
   return s;
 }
 
@@ -77,7 +78,8 @@ CommandLine parse_command_line(int argc, const char* const* argv, const Program&
     }
     // --steps and --strain are the last overrides: all are applied together, then checked once.
     if (steps) {
-      if (*steps <= 0) return failed(program, exit_usage, fmt::format("--steps: expected a positive number of steps, got {}", *steps));
+      if (*steps <= 0)
+        return failed(program, exit_usage, fmt::format("--steps: expected a positive number of steps, got {}", *steps));
       sets.push_back(fmt::format("run.steps={}", *steps));
     }
     if (strain) {

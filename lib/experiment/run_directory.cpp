@@ -19,9 +19,9 @@ using io::IoError;
 
 namespace {
 
-constexpr std::array<std::string_view, 8> run_file_names{
-    "config.toml",    "timeseries.csv", "events.csv",    "summary.json",
-    "checkpoint.bin", "snapshots.pvd",  "events.pvd",    "failure_checkpoint.bin"};
+constexpr std::array<std::string_view, 8> run_file_names{"config.toml",  "timeseries.csv",        "events.csv",
+                                                         "summary.json", "checkpoint.bin",        "snapshots.pvd",
+                                                         "events.pvd",   "failure_checkpoint.bin"};
 
 std::string errno_text(int err) { return std::generic_category().message(err); }
 
@@ -70,8 +70,9 @@ void prepare_output_dir(const fs::path& dir, ExistingRun mode) {
   switch (mode) {
     case ExistingRun::refuse:
       if (!found.empty()) {
-        throw IoError(fmt::format(
-            "{}: already holds a run ({}); use --resume to continue it or --force to overwrite it", dir.string(), found));
+        throw IoError(
+            fmt::format("{}: already holds a run ({}); use --resume to continue it or --force to overwrite it",
+                        dir.string(), found));
       }
       break;
     case ExistingRun::overwrite:
@@ -101,9 +102,10 @@ RunLock::RunLock(const fs::path& dir) {
     if (err == EWOULDBLOCK) {
       std::string pid(holder, n > 0 ? static_cast<std::size_t>(n) : 0);
       while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
-      throw IoError(fmt::format("{}: another run (PID {}) is using this directory; wait for it or choose another "
-                                "--out",
-                                dir.string(), pid.empty() ? "unknown" : pid));
+      throw IoError(
+          fmt::format("{}: another run (PID {}) is using this directory; wait for it or choose another "
+                      "--out",
+                      dir.string(), pid.empty() ? "unknown" : pid));
     }
     throw IoError(fmt::format("{}: cannot lock: {}", path.string(), errno_text(err)));
   }

@@ -15,8 +15,8 @@ namespace gouge::io {
 
 /// Any file-system problem of the output side; `what()` names the path and the reason.
 class IoError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// A fresh name next to `target` ("TARGET.tmp.PID.N"), unique within this process and across
