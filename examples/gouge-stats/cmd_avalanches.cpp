@@ -8,19 +8,26 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <stdexcept>
+
+#include <unistd.h>
 
 namespace gouge::stats::cli {
 namespace {
 
 struct AvalancheArgs {
-  std::string file, column = "kinetic_energy", time_column = "time", strain_column = "strain", events;
+  std::string file, column = "kinetic_energy", time_column = "time", strain_column = "strain", k0_column = "k0", events;
   std::vector<std::string> extra;
-  std::optional<double> threshold;
+  std::optional<double> threshold, threshold_factor, start_strain;
   double min_gap = 0.0, shear_rate = 1.0;
   std::vector<double> sweep_thresholds, sweep_gaps;
 };
@@ -29,47 +36,126 @@ nlohmann::json fit_json(const PowerLawFit& f) {
   return {{"alpha", f.alpha}, {"xmin", f.xmin}, {"n_tail", f.n_tail}, {"ks_distance", f.ks_distance}, {"sigma", f.sigma}};
 }
 
-/// Writes the events as CSV through a temporary file renamed into place.
-void write_events(const std::string& path, const std::vector<Avalanche>& events, const std::vector<std::string>& extra) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp);
-    if (!out) throw InputError(fmt::format("{}: cannot open for writing", temp));
-    out << "start_time,end_time,start_strain,end_strain,duration,released_energy,size,peak_kinetic_energy,n_samples,n_runs,truncated";
-    for (const auto& e : extra) out << ',' << e << "_before," << e << "_drop";
-    out << '\n';
-    for (const auto& ev : events) {
-      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{}", ev.start_time, ev.end_time, ev.start_strain, ev.end_strain,
-                         ev.duration, ev.released_energy, ev.size, ev.peak, ev.n_samples, ev.n_runs, ev.truncated ? 1 : 0);
-      for (std::size_t c = 0; c < extra.size(); ++c) out << fmt::format(",{},{}", ev.extra_before[c], ev.extra_drop[c]);
+/// The columns of gouge-shear's events.csv, in its order (include/gouge/io/csv.hpp and
+/// examples/gouge-shear/experiment.cpp), then ours.
+constexpr const char* event_header =
+    "start_time,end_time,start_strain,duration,released_energy,peak_kinetic_energy,end_strain,stress_drop,"
+    "stored_energy_drop,sliding_fraction_before,samples,size,runs,truncated";
+
+/// Standard channels of the events file: the time-series columns they come from (when present).
+constexpr std::size_t ch_stress = 0, ch_stored = 1, ch_sliding = 2;
+constexpr std::array<const char*, 3> standard_channels = {"shear_stress", "stored_energy", "sliding_fraction"};
+
+/// A file name beside `path` that no other process uses: path.tmp.PID.COUNTER.
+std::filesystem::path unique_temp(const std::filesystem::path& path) {
+  static std::atomic<unsigned> counter{0};
+  return std::filesystem::path(path).concat(fmt::format(".tmp.{}.{}", ::getpid(), counter++));
+}
+
+/// Writes the events as CSV through a uniquely named temporary file renamed into place; the
+/// temporary file is removed on any failure, and an existing directory is refused.
+void write_events(const std::string& path, const std::vector<Avalanche>& events, const std::vector<Avalanche>& user,
+                  const std::array<bool, 3>& have_standard, const std::vector<std::string>& extra) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{}: --events names a directory, expected a file", path));
+  const fs::path temp = unique_temp(path);
+  try {
+    {
+      std::ofstream out(temp);
+      if (!out) throw InputError(fmt::format("{}: cannot open for writing (--events)", temp.string()));
+      out << event_header;
+      for (const auto& e : extra) out << ',' << e << "_before," << e << "_drop";
       out << '\n';
+      const auto cell = [](bool have, double v) { return have ? fmt::format("{}", v) : std::string(); };
+      for (std::size_t i = 0; i < events.size(); ++i) {
+        const Avalanche& ev = events[i];
+        out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", ev.start_time, ev.end_time, ev.start_strain,
+                           ev.duration, ev.released_energy, ev.peak, ev.end_strain,
+                           cell(have_standard[ch_stress], ev.extra_drop[ch_stress]),
+                           cell(have_standard[ch_stored], ev.extra_drop[ch_stored]),
+                           cell(have_standard[ch_sliding], ev.extra_before[ch_sliding]), ev.n_samples, ev.size,
+                           ev.n_runs, ev.truncated ? 1 : 0);
+        for (std::size_t c = 0; c < extra.size(); ++c)
+          out << fmt::format(",{},{}", user[i].extra_before[c], user[i].extra_drop[c]);
+        out << '\n';
+      }
+      if (!out.flush()) throw InputError(fmt::format("{}: write failed", temp.string()));
     }
-    if (!out.flush()) throw InputError(fmt::format("{}: write failed", temp));
+    fs::rename(temp, path);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove(temp, ec);
+    throw InputError(fmt::format("{}: cannot write the events file: {}", path, e.code().message()));
+  } catch (...) {
+    fs::remove(temp, ec);
+    throw;
   }
-  std::filesystem::rename(temp, path);
+}
+
+bool has_column(const Table& t, const std::string& name) {
+  return std::ranges::find(t.names, name) != t.names.end();
 }
 
 void run(const AvalancheArgs& a, const Output& out) {
   const Table table = read_table(a.file);
   if (a.extra.size() > max_extra_channels)
     throw InputError(fmt::format("at most {} --extra columns, got {}", max_extra_channels, a.extra.size()));
+  if (!a.threshold && !a.threshold_factor && a.sweep_thresholds.empty())
+    throw InputError("give --threshold K0, --threshold-factor F and/or --sweep K0,K0,...");
   const auto& k = table.column(a.column);
   const auto& time = table.column(a.time_column);
-  const std::vector<double>* strain = nullptr;
-  for (std::size_t i = 0; i < table.names.size(); ++i)
-    if (table.names[i] == a.strain_column) strain = &table.column(a.strain_column);
+  const std::vector<double>* strain = has_column(table, a.strain_column) ? &table.column(a.strain_column) : nullptr;
+  if (a.start_strain && strain == nullptr)
+    throw InputError(fmt::format("{}: --start-strain needs the strain column '{}'", table.source, a.strain_column));
+  std::array<const std::vector<double>*, 3> standard{};
+  std::array<bool, 3> have_standard{};
+  for (std::size_t c = 0; c < standard_channels.size(); ++c)
+    if (has_column(table, standard_channels[c])) {
+      standard[c] = &table.column(standard_channels[c]);
+      have_standard[c] = true;
+    }
   std::vector<const std::vector<double>*> extra;
   for (const auto& name : a.extra) extra.push_back(&table.column(name));
-  std::vector<AvalancheSample> series(k.size());
+
+  // Threshold: absolute, or a factor of K0 as gouge-shear does (events.threshold_factor × K0).
+  double threshold = a.threshold.value_or(0.0);
+  std::optional<double> start_strain = a.start_strain;
+  double k0 = std::numeric_limits<double>::quiet_NaN();
+  if (a.threshold_factor) {
+    const auto& k0s = table.column(a.k0_column);
+    k0 = k0s.back();
+    if (!(k0 > 0.0))
+      throw InputError(fmt::format("{}:{}: --threshold-factor needs a positive K0 in column '{}', found {}",
+                                   table.source, table.lines.back(), a.k0_column, k0));
+    threshold = *a.threshold_factor * k0;
+    // gouge-shear fixes K0 at the end of its transient and detects from that row on; the k0
+    // column holds the running estimate before. Start at the first row of the final constant stretch.
+    if (!start_strain && strain != nullptr) {
+      std::size_t first = k0s.size() - 1;
+      while (first > 0 && k0s[first - 1] == k0) --first;
+      start_strain = (*strain)[first];
+    }
+  }
+  std::vector<AvalancheSample> series, user_series;
+  series.reserve(k.size());
   for (std::size_t j = 0; j < k.size(); ++j) {
     if (j > 0 && !(time[j] > time[j - 1]))
       throw InputError(fmt::format("{}:{}: column '{}' must increase, found {} after {}", table.source, table.lines[j],
                                    a.time_column, time[j], time[j - 1]));
-    series[j].time = time[j];
-    series[j].strain = strain ? (*strain)[j] : 0.0;
-    series[j].k = k[j];
-    for (std::size_t c = 0; c < extra.size(); ++c) series[j].extra[c] = (*extra[c])[j];
+    if (start_strain && (*strain)[j] < *start_strain) continue;
+    AvalancheSample s;
+    s.time = time[j];
+    s.strain = strain ? (*strain)[j] : 0.0;
+    s.k = k[j];
+    for (std::size_t c = 0; c < standard.size(); ++c) s.extra[c] = standard[c] ? (*standard[c])[j] : 0.0;
+    series.push_back(s);
+    if (!extra.empty()) {
+      for (std::size_t c = 0; c < extra.size(); ++c) s.extra[c] = (*extra[c])[j];
+      user_series.push_back(s);
+    }
   }
+  if (series.empty())
+    throw InputError(fmt::format("{}: no samples at strain >= {}", table.source, start_strain.value_or(0.0)));
   nlohmann::json j;
   if (!a.sweep_thresholds.empty()) {
     const std::vector<double> gaps = a.sweep_gaps.empty() ? std::vector<double>{a.min_gap} : a.sweep_gaps;
@@ -84,8 +170,9 @@ void run(const AvalancheArgs& a, const Output& out) {
     }
     j["sweep"] = rows;
   }
-  if (a.threshold) {
-    const auto events = detect_avalanches(series, {*a.threshold, a.min_gap, a.shear_rate});
+  if (a.threshold || a.threshold_factor) {
+    const AvalancheOptions options{threshold, a.min_gap, a.shear_rate};
+    const auto events = detect_avalanches(series, options);
     std::vector<double> energy;
     std::size_t truncated = 0;
     double total = 0.0;
@@ -94,7 +181,13 @@ void run(const AvalancheArgs& a, const Output& out) {
       if (!ev.truncated && ev.released_energy > 0.0) energy.push_back(ev.released_energy);
       total += ev.released_energy;
     }
-    j["threshold"] = *a.threshold;
+    j["threshold"] = threshold;
+    if (a.threshold_factor) {
+      j["threshold_factor"] = *a.threshold_factor;
+      j["k0"] = k0;
+    }
+    if (start_strain) j["start_strain"] = *start_strain;
+    j["n_samples"] = series.size();
     j["min_gap"] = a.min_gap;
     j["n_events"] = events.size();
     j["n_truncated"] = truncated;
@@ -106,9 +199,11 @@ void run(const AvalancheArgs& a, const Output& out) {
         // no tail to fit (e.g. all energies equal): leave the key out
       }
     }
-    if (!a.events.empty()) write_events(a.events, events, a.extra);
+    if (!a.events.empty()) {
+      const auto user = extra.empty() ? std::vector<Avalanche>{} : detect_avalanches(user_series, options);
+      write_events(a.events, events, user, have_standard, a.extra);
+    }
   }
-  if (!a.threshold && a.sweep_thresholds.empty()) throw InputError("give --threshold K0 and/or --sweep K0,K0,...");
   out.print(j);
 }
 
@@ -122,12 +217,27 @@ void run(const AvalancheArgs& a, const Output& out) {
       sub.add_option("--time-column", a->time_column, "Time column")->capture_default_str();
       sub.add_option("--strain-column", a->strain_column, "Strain column (optional in the file)")->capture_default_str();
       sub.add_option("--extra", a->extra, "Pass-through column: value before each event and its drop (repeatable, up to 4)");
-      sub.add_option("--threshold", a->threshold, "Threshold K0");
-      sub.add_option("--min-gap", a->min_gap, "Merge runs separated by a quiet time shorter than this")->check(CLI::NonNegativeNumber);
-      sub.add_option("--shear-rate", a->shear_rate, "Shear rate in E_r = sum K shear_rate dt")->capture_default_str();
-      sub.add_option("--sweep", a->sweep_thresholds, "Thresholds to sweep (comma separated)")->delimiter(',');
-      sub.add_option("--sweep-gaps", a->sweep_gaps, "Minimum gaps to sweep (comma separated)")->delimiter(',');
-      sub.add_option("--events", a->events, "Write the events of --threshold to this CSV file");
+      auto* absolute = sub.add_option("--threshold", a->threshold, "Absolute threshold on K (a sample is active when K > it)")
+                           ->check(finite_number());
+      sub.add_option("--threshold-factor", a->threshold_factor,
+                     "Threshold as a factor of K0 from the k0 column (its last value), as gouge-shear's "
+                     "events.threshold_factor; detection starts where k0 takes that value")
+          ->check(finite_positive())
+          ->excludes(absolute);
+      sub.add_option("--k0-column", a->k0_column, "K0 column for --threshold-factor")->capture_default_str();
+      sub.add_option("--start-strain", a->start_strain, "Ignore samples at strain below this")->check(finite_number());
+      sub.add_option("--min-gap", a->min_gap, "Merge runs separated by a quiet time shorter than this")->check(finite_non_negative());
+      sub.add_option("--shear-rate", a->shear_rate, "Shear rate in E_r = sum K shear_rate dt")
+          ->capture_default_str()
+          ->check(finite_positive());
+      sub.add_option("--sweep", a->sweep_thresholds, "Thresholds to sweep (comma separated)")
+          ->delimiter(',')
+          ->check(finite_number());
+      sub.add_option("--sweep-gaps", a->sweep_gaps, "Minimum gaps to sweep (comma separated)")
+          ->delimiter(',')
+          ->check(finite_non_negative());
+      sub.add_option("--events", a->events, "Write the events of --threshold or --threshold-factor to this CSV file "
+                                            "(gouge-shear's events.csv columns)");
       auto out = add_output_options(sub);
       sub.callback([a, out] { run(*a, *out); });
     },

@@ -15,7 +15,7 @@ namespace {
 
 struct PowerlawArgs {
   std::string file, column;
-  bool discrete = false, compare = false, scan = false;
+  bool discrete = false, compare = false, scan = false, strict = false;
   std::optional<double> xmin;
   double scale = 1.0;
   std::size_t bootstrap = 0;
@@ -23,30 +23,49 @@ struct PowerlawArgs {
   std::uint64_t seed = 1;
 };
 
-/// The selected column, scaled, checked positive (and integer when discrete), naming the line.
-std::vector<double> load(const PowerlawArgs& a) {
+/// The selected column, scaled, with its non-positive values dropped (or refused with --strict),
+/// checked integer when discrete; messages name the line.
+struct Loaded {
+  std::string column;             ///< the column fitted
+  std::vector<double> values;     ///< its positive values, scaled
+  std::size_t dropped = 0;        ///< non-positive values dropped
+  std::size_t first_dropped = 0;  ///< file line of the first of them
+};
+
+Loaded load(const PowerlawArgs& a) {
   const Table table = read_table(a.file);
-  std::string name = a.column;
-  if (name.empty()) {
-    for (std::size_t i = 0; i < table.names.size() && name.empty(); ++i)
-      if (table.problems[i].empty()) name = table.names[i];
-    if (name.empty()) throw InputError(table.problems.front());
+  Loaded l;
+  l.column = choose_column(table, a.column);
+  const std::vector<double>& column = table.column(l.column);
+  l.values.reserve(column.size());
+  for (std::size_t i = 0; i < column.size(); ++i) {
+    const double x = column[i] * a.scale;
+    if (!std::isfinite(x))
+      throw InputError(fmt::format("{}:{}: value {} times --scale {} is not finite", table.source, table.lines[i],
+                                   column[i], a.scale));
+    if (!(x > 0.0)) {
+      if (a.strict)
+        throw InputError(fmt::format("{}:{}: expected a positive value in column '{}', found {}", table.source,
+                                     table.lines[i], l.column, x));
+      if (l.dropped++ == 0) l.first_dropped = table.lines[i];
+      continue;
+    }
+    if (a.discrete && x != std::floor(x))
+      throw InputError(fmt::format("{}:{}: --discrete needs integers >= 1, found {}", table.source, table.lines[i], x));
+    l.values.push_back(x);
   }
-  std::vector<double> values = table.column(name);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    values[i] *= a.scale;
-    if (!(values[i] > 0.0) || !std::isfinite(values[i]))
-      throw InputError(fmt::format("{}:{}: expected a positive value in column '{}', found {}", table.source,
-                                   table.lines[i], name, values[i]));
-    if (a.discrete && values[i] != std::floor(values[i]))
-      throw InputError(fmt::format("{}:{}: --discrete needs integers >= 1, found {}", table.source, table.lines[i],
-                                   values[i]));
-  }
-  return values;
+  return l;
 }
 
 void run(const PowerlawArgs& a, const Output& out) {
-  const auto values = load(a);
+  const Loaded loaded = load(a);
+  const std::vector<double>& values = loaded.values;
+  Warnings warnings;
+  if (loaded.dropped > 0)
+    warnings.add(fmt::format("{}: dropped {} non-positive value{} of column '{}' (the first at line {}); a power law "
+                             "needs x > 0 (--strict refuses them)",
+                             a.file, loaded.dropped, loaded.dropped == 1 ? "" : "s", loaded.column,
+                             loaded.first_dropped));
   PowerLawOptions options;
   options.discrete = a.discrete;
   options.xmin = a.xmin;
@@ -59,7 +78,8 @@ void run(const PowerlawArgs& a, const Output& out) {
   nlohmann::json j = {{"alpha", fit.alpha},           {"xmin", fit.xmin},
                       {"n_tail", fit.n_tail},         {"n", fit.n},
                       {"ks_distance", fit.ks_distance}, {"loglikelihood", fit.loglikelihood},
-                      {"sigma", fit.sigma},           {"discrete", fit.discrete}};
+                      {"sigma", fit.sigma},           {"discrete", fit.discrete},
+                      {"column", loaded.column},      {"dropped_nonpositive", loaded.dropped}};
   if (a.bootstrap > 0) {
     const auto b = bootstrap_power_law(values, fit, options, {a.bootstrap, a.seed, a.threads});
     j["p_value"] = b.p_value;
@@ -86,6 +106,7 @@ void run(const PowerlawArgs& a, const Output& out) {
       curve.push_back({{"xmin", p.xmin}, {"alpha", p.alpha}, {"sigma", p.sigma}, {"ks_distance", p.ks_distance}, {"n_tail", p.n_tail}});
     j["scan"] = curve;
   }
+  j["warnings"] = warnings.json();
   out.print(j);
 }
 
@@ -95,12 +116,15 @@ void run(const PowerlawArgs& a, const Output& out) {
     [](CLI::App& sub) {
       auto a = std::make_shared<PowerlawArgs>();
       sub.add_option("FILE", a->file, "Input: one number a line, or CSV with a header")->required();
-      sub.add_option("--column", a->column, "Column of a CSV file (default: the first numeric one)");
+      sub.add_option("--column", a->column, "Column of a CSV file (needed when it has several numeric columns)");
       sub.add_flag("--discrete", a->discrete, "Integer data: discrete power law (Hurwitz zeta)");
-      sub.add_option("--xmin", a->xmin, "Fixed xmin (default: minimise the KS distance)");
-      sub.add_option("--scale", a->scale, "Multiply every value by this factor first")->check(CLI::PositiveNumber);
-      sub.add_option("--bootstrap", a->bootstrap, "Number of bootstrap sets for the goodness-of-fit p-value");
-      sub.add_option("--threads", a->threads, "Bootstrap threads (0: all cores; the result does not depend on it)");
+      sub.add_option("--xmin", a->xmin, "Fixed xmin (default: minimise the KS distance)")->check(finite_positive());
+      sub.add_option("--scale", a->scale, "Multiply every value by this factor first")->check(finite_positive());
+      sub.add_flag("--strict", a->strict, "Refuse non-positive values instead of dropping them with a warning");
+      sub.add_option("--bootstrap", a->bootstrap, "Number of bootstrap sets for the goodness-of-fit p-value (at most 10^7)")
+          ->check(CLI::Range(std::size_t{0}, std::size_t{10'000'000}));
+      sub.add_option("--threads", a->threads, "Bootstrap threads (0: all cores; the result does not depend on it)")
+          ->check(CLI::Range(0U, 1024U));
       sub.add_option("--seed", a->seed, "Bootstrap seed");
       sub.add_flag("--compare", a->compare, "Likelihood-ratio tests against exponential, stretched exponential, "
                                             "log-normal and truncated power law");

@@ -85,7 +85,7 @@ struct MagnitudeOptions {
 
 void add_magnitude_options(CLI::App& sub, MagnitudeOptions& o) {
   sub.add_option("file", o.file, "Magnitudes: one a line, or CSV (see --column)")->required();
-  sub.add_option("--column", o.column, "CSV column of the magnitudes (default: 'magnitude', else the first numeric column)");
+  sub.add_option("--column", o.column, "CSV column of the magnitudes (default: 'magnitude', else the only numeric column)");
   sub.add_option("--mc", o.mc,
                  "Completeness magnitude: a number, 'maxc' (maximum curvature) or 'stability' (both on the dm grid, 0.1 if dm = 0)")
       ->capture_default_str()
@@ -98,10 +98,9 @@ void add_magnitude_options(CLI::App& sub, MagnitudeOptions& o) {
 }
 
 std::vector<double> read_magnitudes(const MagnitudeOptions& o) {
-  if (!o.column.empty()) return read_column(o.file, o.column);
   const Table t = read_table(o.file);
-  if (std::ranges::find(t.names, "magnitude") != t.names.end()) return t.column("magnitude");
-  return read_column(o.file);
+  if (o.column.empty() && std::ranges::find(t.names, "magnitude") != t.names.end()) return t.column("magnitude");
+  return t.column(choose_column(t, o.column));
 }
 
 double resolve_mc(const MagnitudeOptions& o, std::span<const double> m) {

@@ -44,20 +44,21 @@ json run_json(const std::string& args) {
 
 TEST_CASE("gouge-stats bvalue and gr: reference b-values and the documented keys") {
   const std::string file = data("simulated_magnitudes.csv");
-  const json c = run_json("bvalue " + file + " --mc 0 --dm 0.1");
+  const std::string col = " --column 'b_value = 1'";  // the file has three numeric columns
+  const json c = run_json("bvalue " + file + col + " --mc 0 --dm 0.1");
   CHECK(std::abs(c.at("b").get<double>() - 0.9985052730956719) < 1e-7);
   CHECK(c.at("n").get<int>() == 6278);
   CHECK(c.at("method") == "classic");
   for (const char* key : {"std", "a", "mc", "aki_std", "energy_pdf_exponent"}) CHECK(c.contains(key));
   const json mp = run_json("bvalue " + file + " --column 'b_value = 1' --mc 0 --dm 0.1 --dmc 0.3 --method more-positive");
   CHECK(std::abs(mp.at("b").get<double>() - 1.03259579513585) < 1e-7);
-  const json u = run_json("bvalue " + file + " --mc 0 --dm 0.1 --method utsu");
+  const json u = run_json("bvalue " + file + col + " --mc 0 --dm 0.1 --method utsu");
   CHECK(std::abs(u.at("b").get<double>() - 0.9941299341459253) < 1e-7);
-  const json mx = run_json("bvalue " + file + " --mc maxc --mc-correction 0.2 --dm 0.1");
+  const json mx = run_json("bvalue " + file + col + " --mc maxc --mc-correction 0.2 --dm 0.1");
   const auto m = gs::read_column(std::string(GOUGE_SOURCE_DIR) + "/tests/stats/data/simulated_magnitudes.csv");
   CHECK(mx.at("mc").get<double>() == Approx(gs::mc_max_curvature(m, 0.1, 0.2)));
   CHECK(mx.at("b").get<double>() == Approx(gs::b_value(m, {.mc = gs::mc_max_curvature(m, 0.1, 0.2), .dm = 0.1}).b));
-  const json g = run_json("gr " + file + " --mc 0 --dm 0.1");
+  const json g = run_json("gr " + file + col + " --mc 0 --dm 0.1");
   CHECK(g.at("b").get<double>() == Approx(c.at("b").get<double>()));
   std::size_t total = 0;
   for (const auto& bin : g.at("bins")) total += bin.at("count").get<std::size_t>();
@@ -143,9 +144,9 @@ TEST_CASE("gouge-stats seismic subcommands refuse bad input with a message namin
   r = run("etas " + write_temp("nomag.csv", "time\n1\n2\n3\n") + " --json");
   CHECK(r.status == 1);
   CHECK_THAT(r.err, Catch::Contains("magnitude"));
-  r = run("bvalue " + data("simulated_magnitudes.csv") + " --method aki --json");
+  r = run("bvalue " + data("simulated_magnitudes.csv") + " --column 'b_value = 1' --method aki --json");
   CHECK(r.status == 2);
-  r = run("bvalue " + data("simulated_magnitudes.csv") + " --mc high --json");
+  r = run("bvalue " + data("simulated_magnitudes.csv") + " --column 'b_value = 1' --mc high --json");
   CHECK(r.status == 2);
   r = run("omori " + write_temp("few.csv", "time\n1\n") + " --json");
   CHECK(r.status == 1);
