@@ -96,7 +96,12 @@ void run(const PowerlawArgs& a, const Output& out) {
                                       {"p_value", r.p_value},
                                       {"nested", r.nested},
                                       {"loglikelihood", r.loglikelihood},
-                                      {"parameters", r.parameters}};
+                                      {"parameters", r.parameters},
+                                      {"converged", r.converged},
+                                      {"warnings", r.warnings}};
+      for (const auto& w : r.warnings)
+        warnings.add(fmt::format("{}: compare: {}; the likelihood ratio against the {} is not meaningful", a.file, w,
+                                 alternative_name(alt)));
     }
     j["compare"] = tests;
   }

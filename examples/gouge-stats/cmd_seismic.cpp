@@ -93,8 +93,12 @@ void add_magnitude_options(CLI::App& sub, MagnitudeOptions& o) {
         return s == "maxc" || s == "stability" || parse_number(s) ? std::string{}
                                                                   : "expected a number, maxc or stability";
       });
-  sub.add_option("--mc-correction", o.correction, "Added to Mc by maximum curvature (0.2 is usual)")->capture_default_str();
-  sub.add_option("--dm", o.dm, "Magnitude bin width; 0 for continuous magnitudes")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub.add_option("--mc-correction", o.correction, "Added to Mc by maximum curvature (0.2 is usual)")
+      ->capture_default_str()
+      ->check(finite_number());
+  sub.add_option("--dm", o.dm, "Magnitude bin width; 0 for continuous magnitudes (at most 10^6 bins over the range)")
+      ->capture_default_str()
+      ->check(finite_non_negative());
 }
 
 std::vector<double> read_magnitudes(const MagnitudeOptions& o) {
@@ -115,7 +119,7 @@ void setup_bvalue(CLI::App& sub) {
   auto o = std::make_shared<MagnitudeOptions>();
   add_magnitude_options(sub, *o);
   sub.add_option("--dmc", o->dmc, "Minimum magnitude difference for the positive methods (default: dm)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   sub.add_option("--method", o->method, "Estimator")
       ->capture_default_str()
       ->check(CLI::IsMember({"classic", "utsu", "positive", "more-positive"}));
@@ -162,9 +166,27 @@ void add_sequence_options(CLI::App& sub, SequenceOptions& o) {
   sub.add_option("file", o.file, "Catalogue CSV: a time column (time since the mainshock) and magnitudes")->required();
   sub.add_option("--column", o.time_col, "Time column")->capture_default_str();
   sub.add_option("--mag-column", o.mag_col, "Magnitude column")->capture_default_str();
-  sub.add_option("--mag-threshold", o.threshold, "Keep events with magnitude >= M");
-  sub.add_option("--start", o.start, "Start S of the target window (default 0)");
-  sub.add_option("--end", o.end, "End T of the target window (default: the last event time)");
+  sub.add_option("--mag-threshold", o.threshold, "Keep events with magnitude >= M")->check(finite_number());
+  sub.add_option("--start", o.start, "Start S of the target window (default 0)")->check(finite_number());
+  sub.add_option("--end", o.end, "End T of the target window (default: the last event time)")->check(finite_number());
+}
+
+/// Longest target window accepted, as a multiple of the span of the events inside it.
+constexpr double max_window_factor = 1e4;
+
+/// Refuses a target window [S, T] with S ≥ T, or one that is unreasonably long for its events:
+/// T − S more than max_window_factor times t_last − S (t_last the last event in the window).
+void check_window(const std::string& file, double S, double T, const std::vector<double>& times) {
+  if (!(S < T))
+    throw InputError(fmt::format("{}: the window start {} is not before its end {} (start > end: give --start < --end)",
+                                 file, S, T));
+  double last = S;
+  for (double t : times)
+    if (t >= S && t <= T) last = t;
+  if (last > S && (T - S) > max_window_factor * (last - S))
+    throw InputError(fmt::format("{}: --end {} is unreasonable: the window [{}, {}] is more than {:g} times longer than "
+                                 "the span of its events (the last at {})",
+                                 file, T, S, T, max_window_factor, last));
 }
 
 void setup_omori(CLI::App& sub) {
@@ -175,37 +197,46 @@ void setup_omori(CLI::App& sub) {
     const Catalogue c = read_catalogue(o->file, o->time_col, o->mag_col, o->threshold, false);
     if (c.times.empty()) throw InputError(fmt::format("{}: no events (after the magnitude threshold)", o->file));
     const double S = o->start.value_or(0.0), T = o->end.value_or(c.times.back());
+    if (S < 0.0) throw InputError(fmt::format("omori: --start {} must be >= 0 (time since the mainshock)", S));
+    check_window(o->file, S, T, c.times);
     // Aftershocks only: events at t <= 0 (the mainshock, foreshocks) are not in the target set.
     std::vector<double> t;
     for (double x : c.times)
       if (x > 0.0 && x >= S && x <= T) t.push_back(x);
     const OmoriFit f = about(o->file, [&] { return fit_omori(t, S, T); });
+    Warnings warnings;
+    for (const auto& w : f.warnings) warnings.add(fmt::format("{}: {}", o->file, w));
     const KsTest ks = omori_residual_test(t, S, T, f);
     out->print({{"K", f.K}, {"c", f.c}, {"p", f.p}, {"K_std", fixed(f.K_std)}, {"c_std", fixed(f.c_std)},
                 {"p_std", fixed(f.p_std)}, {"loglikelihood", f.loglikelihood}, {"aic", f.aic}, {"n", f.n},
                 {"start", S}, {"end", T}, {"ks_distance", ks.statistic}, {"ks_p_value", ks.p_value},
-                {"converged", f.converged}});
+                {"converged", f.converged}, {"warnings", warnings.json()}});
   });
 }
 
 void setup_etas(CLI::App& sub) {
   auto o = std::make_shared<SequenceOptions>();
   add_sequence_options(sub, *o);
-  sub.add_option("--mz", o->mz, "Reference magnitude Mz (default: the threshold, else the smallest magnitude)");
+  sub.add_option("--mz", o->mz, "Reference magnitude Mz (default: the threshold, else the smallest magnitude)")
+      ->check(finite_number());
   sub.add_flag("--no-background", o->no_background, "Fix the background rate mu at 0");
   auto out = add_output_options(sub);
   sub.callback([o, out] {
     const Catalogue c = read_catalogue(o->file, o->time_col, o->mag_col, o->threshold, true);
     if (c.times.empty()) throw InputError(fmt::format("{}: no events (after the magnitude threshold)", o->file));
     const double S = o->start.value_or(0.0), T = o->end.value_or(c.times.back());
+    check_window(o->file, S, T, c.times);
     const double mz = std::isfinite(o->mz) ? o->mz : o->threshold.value_or(std::ranges::min(c.magnitudes));
     const EtasData data{c.times, c.magnitudes, S, T, mz};
     const EtasFit f = about(o->file, [&] { return fit_etas(data, {.fit_mu = !o->no_background}); });
+    Warnings warnings;
+    for (const auto& w : f.warnings) warnings.add(fmt::format("{}: {}", o->file, w));
     out->print({{"mu", f.params.mu}, {"K", f.params.K}, {"c", f.params.c}, {"alpha", f.params.alpha},
                 {"p", f.params.p}, {"mu_std", fixed(f.std.mu)}, {"K_std", fixed(f.std.K)}, {"c_std", fixed(f.std.c)},
                 {"alpha_std", fixed(f.std.alpha)}, {"p_std", fixed(f.std.p)}, {"loglikelihood", f.loglikelihood},
                 {"aic", f.aic}, {"n", f.n_target}, {"n_history", f.n_history}, {"mz", mz}, {"start", S},
-                {"end", T}, {"evaluations", f.evaluations}, {"converged", f.converged}});
+                {"end", T}, {"evaluations", f.evaluations}, {"converged", f.converged},
+                {"warnings", warnings.json()}});
   });
 }
 
@@ -221,11 +252,11 @@ void setup_aftershocks(CLI::App& sub) {
   sub.add_option("--time-column", o->time_col, "Event time column")->capture_default_str();
   sub.add_option("--energy-column", o->energy_col, "Released-energy column")->capture_default_str();
   sub.add_option("--ratio", o->ratio, "New mainshock when E > ratio * E(last mainshock)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--bins-per-decade", o->bins_per_decade, "Log bins of the waiting-time histogram")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(finite_positive());
+  sub.add_option("--bins-per-decade", o->bins_per_decade, "Log bins of the waiting-time histogram (0.01 to 1000)")
+      ->capture_default_str()->check(finite_in(0.01, 1000.0));
   sub.add_option("--start", o->start, "Ignore aftershocks earlier than this after their mainshock (MLE window start)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   auto out = add_output_options(sub);
   sub.callback([o, out] {
     const Table t = read_table(o->file);
@@ -277,10 +308,12 @@ void setup_conditional(CLI::App& sub) {
       ->required();
   sub.add_option("events", o->events, "events.csv of gouge-shear (start_time)")->required();
   sub.add_option("--dgamma", o->dgamma, "Strain per interval; dt = dgamma / shear rate")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(finite_positive());
   sub.add_option("--variable", o->variable, "Conditioning variable")
       ->capture_default_str()->check(CLI::IsMember({"stiffness", "friction"}));
-  sub.add_option("--bins", o->bins, "Equal-width bins of the variable")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--bins", o->bins, "Bins of the variable (1 to 10^6)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, max_bins));
   auto out = add_output_options(sub);
   sub.callback([o, out] {
     const Table ts = read_table(o->series);

@@ -78,7 +78,11 @@ WaitingTimeFit fit_waiting_times(std::span<const double> elapsed, std::size_t n_
     throw std::invalid_argument("waiting times: needs at least 2 positive elapsed times and one sequence");
   std::ranges::sort(t);
   const double lo = std::log10(t.front()), width = 1.0 / bins_per_decade;
-  const auto nb = static_cast<std::size_t>(std::floor((std::log10(t.back()) - lo) / width)) + 1;
+  const double bins = std::floor((std::log10(t.back()) - lo) / width) + 1.0;
+  if (!(bins <= 1e6))
+    throw std::invalid_argument(fmt::format("waiting times: {:.3g} bins of 1/{} decade is more than the limit of 10^6",
+                                            bins, bins_per_decade));
+  const auto nb = static_cast<std::size_t>(bins);
   std::vector<std::size_t> counts(nb, 0);
   for (double x : t) ++counts[std::min(static_cast<std::size_t>(std::floor((std::log10(x) - lo) / width)), nb - 1)];
   WaitingTimeFit f;

@@ -21,8 +21,18 @@ void require_sample(std::span<const double> m, std::size_t min_n, const char* wh
     throw std::invalid_argument(fmt::format("{}: needs at least {} magnitudes, got {}", what, min_n, m.size()));
 }
 
-// Index of a binned magnitude on the grid of step dm.
-long long grid_index(double m, double dm) { return std::llround(m / dm); }
+// Index of a magnitude's bin on the grid of step dm, as a double (exact for |index| < 2^53 and
+// never overflowing, whatever dm: an integer type overflowed for tiny dm).
+double grid_key(double m, double dm) { return std::floor(m / dm + 0.5 + 1e-12); }
+
+// Throws unless a grid from key lo to key hi has at most max_magnitude_bins bins.
+void require_bins(double lo, double hi, double dm, const char* what) {
+  const double bins = hi - lo + 1.0;
+  if (!(bins <= static_cast<double>(max_magnitude_bins)))
+    throw std::invalid_argument(fmt::format("{}: dm = {} makes {:.3g} magnitude bins, more than the limit of {}; "
+                                            "choose a larger dm",
+                                            what, dm, bins, max_magnitude_bins));
+}
 
 }  // namespace
 
@@ -141,10 +151,10 @@ BValue b_value(std::span<const double> magnitudes, const BValueOptions& o) {
 double mc_max_curvature(std::span<const double> magnitudes, double dm, double correction) {
   if (!(dm > 0.0)) throw std::invalid_argument("Mc by maximum curvature: dm must be > 0");
   require_sample(magnitudes, 1, "Mc by maximum curvature");
-  std::vector<long long> idx(magnitudes.size());
-  std::ranges::transform(magnitudes, idx.begin(), [dm](double x) { return grid_index(bin_magnitude(x, dm), dm); });
+  std::vector<double> idx(magnitudes.size());
+  std::ranges::transform(magnitudes, idx.begin(), [dm](double x) { return grid_key(x, dm); });
   std::ranges::sort(idx);
-  long long best = idx.front();
+  double best = idx.front();
   std::size_t best_count = 0;
   for (std::size_t i = 0; i < idx.size();) {
     std::size_t j = i;
@@ -152,16 +162,24 @@ double mc_max_curvature(std::span<const double> magnitudes, double dm, double co
     if (j - i > best_count) best_count = j - i, best = idx[i];  // first (smallest) mode wins ties
     i = j;
   }
-  return static_cast<double>(best) * dm + correction;
+  return best * dm + correction;
 }
 
 double mc_b_stability(std::span<const double> magnitudes, double dm, double width, std::size_t min_events) {
   if (!(dm > 0.0)) throw std::invalid_argument("Mc by b-stability: dm must be > 0");
   require_sample(magnitudes, 2, "Mc by b-stability");
   const std::vector<double> binned = bin_magnitudes(magnitudes, dm);
-  const auto [lo, hi] = std::ranges::minmax(binned);
+  const auto [lo, hi] = std::ranges::minmax(magnitudes);
+  if (!(width > 0.0) || !(width / dm <= static_cast<double>(max_magnitude_bins)))
+    throw std::invalid_argument(fmt::format("Mc by b-stability: width {} / dm {} must be in (0, {}]", width, dm,
+                                            max_magnitude_bins));
   const long long steps = std::max(std::llround(width / dm), 1LL);
-  const long long first = grid_index(lo, dm), last = grid_index(hi, dm);
+  const double first_key = grid_key(lo, dm), last_key = grid_key(hi, dm);
+  require_bins(first_key, last_key, dm, "Mc by b-stability");
+  if (!(std::abs(first_key) < 0x1p52) || !(std::abs(last_key) < 0x1p52))
+    throw std::invalid_argument(fmt::format("Mc by b-stability: dm = {} is too small for magnitudes up to {}", dm,
+                                            std::max(std::abs(lo), std::abs(hi))));
+  const auto first = static_cast<long long>(first_key), last = static_cast<long long>(last_key);
   // b(Mc) and its Shi-Bolt error for every candidate; NaN where too few events.
   const auto b_at = [&](long long k, double* sigma) {
     const double mc = static_cast<double>(k) * dm;
@@ -193,13 +211,15 @@ GutenbergRichter gutenberg_richter(std::span<const double> magnitudes, double mc
   const std::vector<double> m = magnitudes_above(magnitudes, mc, dm);
   require_sample(m, 2, "Gutenberg-Richter table");
   GutenbergRichter g;
-  const long long k0 = grid_index(std::ranges::min(m), dm), k1 = grid_index(std::ranges::max(m), dm);
-  const auto nbins = static_cast<std::size_t>(k1 - k0 + 1);
+  const double k0 = grid_key(std::ranges::min(m), dm);
+  const double k1 = grid_key(std::ranges::max(m), dm);
+  require_bins(k0, k1, dm, "Gutenberg-Richter table");
+  const auto nbins = static_cast<std::size_t>(k1 - k0 + 1.0);
   g.magnitudes.resize(nbins);
   g.counts.assign(nbins, 0);
   g.cumulative.assign(nbins, 0);
-  for (std::size_t i = 0; i < nbins; ++i) g.magnitudes[i] = static_cast<double>(k0 + static_cast<long long>(i)) * dm;
-  for (double x : m) ++g.counts[static_cast<std::size_t>(grid_index(x, dm) - k0)];
+  for (std::size_t i = 0; i < nbins; ++i) g.magnitudes[i] = (k0 + static_cast<double>(i)) * dm;
+  for (double x : m) ++g.counts[std::min(static_cast<std::size_t>(std::max(grid_key(x, dm) - k0, 0.0)), nbins - 1)];
   std::size_t acc = 0;
   for (std::size_t i = nbins; i-- > 0;) g.cumulative[i] = acc += g.counts[i];
   const BValue mle = b_value(magnitudes, {.mc = mc, .dm = dm, .dmc = 0.0, .method = BMethod::classic});

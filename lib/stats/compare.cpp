@@ -1,5 +1,6 @@
 // Likelihood-ratio tests of a power-law tail against other distributions (Vuong 1989; Clauset,
 // Shalizi & Newman 2009, section 5).
+#include <gouge/stats/optimize.hpp>
 #include <gouge/stats/powerlaw.hpp>
 #include <gouge/stats/special.hpp>
 
@@ -9,7 +10,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
 #include <functional>
 #include <numbers>
 #include <numeric>
@@ -42,11 +45,54 @@ double log_discrete_normaliser(const std::function<double(double)>& log_f,
   return reference + std::log(sum);
 }
 
-/// Pointwise log-likelihoods of each alternative at its ML parameters.
+/// Pointwise log-likelihoods of each alternative at its ML parameters, and whether the fit
+/// converged inside its parameter bounds (else why not).
 struct Fitted {
   std::vector<double> parameters;
   std::vector<double> logp;
+  bool converged = true;
+  std::vector<std::string> warnings;
+  void flag(std::string why) {
+    converged = false;
+    warnings.push_back(std::move(why));
+  }
 };
+
+/// Maximum of f(x, y) by the Nelder-Mead of optimize.hpp (minimising −f), in coordinates scaled
+/// by `step` so that one initial simplex edge is `step` along each axis. NaN counts as −∞.
+struct Maximum2 {
+  std::array<double, 2> x{};
+  double value = 0.0;
+  bool converged = false;
+  std::size_t evaluations = 0;
+};
+
+template <class F>
+Maximum2 maximize2(F&& f, std::array<double, 2> start, std::array<double, 2> step) {
+  const Objective objective = [&](const Eigen::VectorXd& y) {
+    const double v = f(start[0] + step[0] * y(0), start[1] + step[1] * y(1));
+    return std::isnan(v) ? HUGE_VAL : -v;
+  };
+  NelderMeadOptions o;
+  o.initial_step = 1.0;
+  o.f_tolerance = 1e-13;
+  o.x_tolerance = 1e-9;
+  o.max_evaluations = 6000;
+  o.restarts = 2;
+  const Minimum m = nelder_mead(objective, Eigen::VectorXd::Zero(2), o);
+  return {{start[0] + step[0] * m.x(0), start[1] + step[1] * m.x(1)}, -m.f, m.converged, m.evaluations};
+}
+
+/// Flags a fit whose optimiser stopped on its evaluation budget.
+void require_converged(Fitted& f, const Maximum2& m, const char* what) {
+  if (!m.converged)
+    f.flag(fmt::format("{}: the optimiser did not meet its tolerances in {} evaluations", what, m.evaluations));
+}
+
+/// True when x is within a relative 1e-3 of a bound (for a positive bound b: x ≥ b(1 − 1e-3) or
+/// x ≤ b(1 + 1e-3) for an upper and a lower bound).
+bool near_upper(double x, double b) { return x >= b - 1e-3 * std::abs(b); }
+bool near_lower(double x, double b) { return x <= b + 1e-3 * std::abs(b); }
 
 Fitted fit_exponential(const Tail& t) {
   const auto n = static_cast<double>(t.x.size());
@@ -90,16 +136,20 @@ Fitted fit_stretched_exponential(const Tail& t) {
     for (std::size_t i = 0; i < t.x.size(); ++i) l += (beta - 1.0) * t.logx[i] - lambda * (std::pow(t.x[i], beta) - xb);
     return l + n * (std::log(beta) + std::log(lambda));
   };
+  constexpr double beta_lo = 1e-3, beta_hi = 20.0;
   const double log_beta = detail::maximize_golden([&](double lb) { return loglik(std::exp(lb), lambda_of(std::exp(lb))); },
-                                                  std::log(1e-3), std::log(20.0), 1e-10);
+                                                  std::log(beta_lo), std::log(beta_hi), 1e-10);
   double beta = std::exp(log_beta), lambda = lambda_of(beta);
-  if (t.discrete) {
-    const auto [p, v] = detail::maximize_nelder_mead([&](double lb, double ll) { return loglik(std::exp(lb), std::exp(ll)); },
-                                                     {log_beta, std::log(lambda)}, {0.05, 0.1});
-    beta = std::exp(p[0]);
-    lambda = std::exp(p[1]);
-  }
   Fitted f;
+  if (t.discrete) {
+    const Maximum2 m = maximize2([&](double lb, double ll) { return loglik(std::exp(lb), std::exp(ll)); },
+                                 {log_beta, std::log(lambda)}, {0.05, 0.1});
+    beta = std::exp(m.x[0]);
+    lambda = std::exp(m.x[1]);
+    require_converged(f, m, "stretched exponential");
+  }
+  if (near_lower(beta, beta_lo)) f.flag(fmt::format("stretched exponential: beta = {:.6g} at (or below) its bound {}", beta, beta_lo));
+  if (near_upper(beta, beta_hi)) f.flag(fmt::format("stretched exponential: beta = {:.6g} at its bound {}", beta, beta_hi));
   f.parameters = {beta, lambda};
   const double xb = std::pow(t.xmin, beta);
   double log_c = std::log(beta) + std::log(lambda);
@@ -128,9 +178,10 @@ Fitted fit_lognormal(const Tail& t) {
     }
     return std::log(sigma) + log_sqrt_2pi + log_normal_sf((lxmin - mu) / sigma);
   };
+  constexpr double sigma_lo = 1e-6, sigma_hi = 1e6, mu_bound = 1e4;
   auto loglik = [&](double mu, double log_sigma) {
     const double sigma = std::exp(log_sigma);
-    if (!(sigma > 1e-6) || !(sigma < 1e6) || std::abs(mu) > 1e4) return -HUGE_VAL;
+    if (!(sigma > sigma_lo) || !(sigma < sigma_hi) || std::abs(mu) > mu_bound) return -HUGE_VAL;
     double l = 0.0;
     for (const double lx : t.logx) {
       const double z = (lx - mu) / sigma;
@@ -142,10 +193,15 @@ Fitted fit_lognormal(const Tail& t) {
   double var = 0.0;
   for (const double lx : t.logx) var += (lx - mean) * (lx - mean);
   const double sd = std::sqrt(std::max(var / n, 1e-6));
-  const auto [p, v] = detail::maximize_nelder_mead(loglik, {mean, std::log(sd)}, {0.5 * sd + 0.1, 0.2});
+  const Maximum2 m = maximize2(loglik, {mean, std::log(sd)}, {0.5 * sd + 0.1, 0.2});
   Fitted f;
-  const double mu = p[0], sigma = std::exp(p[1]);
+  const double mu = m.x[0], sigma = std::exp(m.x[1]);
   f.parameters = {mu, sigma};
+  require_converged(f, m, "log-normal");
+  if (near_upper(std::abs(mu), mu_bound))
+    f.flag(fmt::format("log-normal: mu = {:.6g} at its bound {}{}", mu, mu < 0 ? "-" : "", mu_bound));
+  if (near_lower(sigma, sigma_lo)) f.flag(fmt::format("log-normal: sigma = {:.6g} at its bound {}", sigma, sigma_lo));
+  if (near_upper(sigma, sigma_hi)) f.flag(fmt::format("log-normal: sigma = {:.6g} at its bound {}", sigma, sigma_hi));
   const double lz = log_z(mu, sigma);
   for (const double lx : t.logx) {
     const double z = (lx - mu) / sigma;
@@ -165,16 +221,20 @@ Fitted fit_cutoff_power_law(const Tail& t, double alpha0) {
     }
     return (alpha - 1.0) * std::log(lambda) + log_upper_incomplete_gamma(1.0 - alpha, lambda * t.xmin);
   };
+  constexpr double alpha_bound = 20.0;
   auto loglik = [&](double alpha, double log_lambda) {
     const double lambda = std::exp(log_lambda);
-    if (alpha > 20.0 || alpha < -20.0 || !(lambda > 0.0) || !std::isfinite(lambda)) return -HUGE_VAL;
+    if (alpha > alpha_bound || alpha < -alpha_bound || !(lambda > 0.0) || !std::isfinite(lambda)) return -HUGE_VAL;
     return -alpha * t.sum_log - lambda * t.sum - n * log_z(alpha, lambda);
   };
   const double start_lambda = std::log(0.1 / (t.sum / n));
-  const auto [p, v] = detail::maximize_nelder_mead(loglik, {alpha0, start_lambda}, {0.1, 1.0});
+  const Maximum2 m = maximize2(loglik, {alpha0, start_lambda}, {0.1, 1.0});
   Fitted f;
-  const double alpha = p[0], lambda = std::exp(p[1]);
+  const double alpha = m.x[0], lambda = std::exp(m.x[1]);
   f.parameters = {alpha, lambda};
+  require_converged(f, m, "truncated power law");
+  if (near_upper(std::abs(alpha), alpha_bound))
+    f.flag(fmt::format("truncated power law: alpha = {:.6g} at its bound {}{}", alpha, alpha < 0 ? "-" : "", alpha_bound));
   const double lz = log_z(alpha, lambda);
   for (std::size_t i = 0; i < t.x.size(); ++i) f.logp.push_back(-alpha * t.logx[i] - lambda * t.x[i] - lz);
   return f;
@@ -221,6 +281,8 @@ LikelihoodRatio compare_power_law(std::span<const double> data, const PowerLawFi
   LikelihoodRatio result;
   result.alternative = alternative;
   result.parameters = alt.parameters;
+  result.converged = alt.converged;
+  result.warnings = alt.warnings;
   result.nested = alternative == Alternative::truncated_power_law;
   const auto n = static_cast<double>(t.x.size());
   double sum = 0.0, sum_alt = 0.0;

@@ -107,6 +107,8 @@ NormalFit normal_fit(std::span<const double> x) {
 Conditional conditional_probabilities(std::span<const double> x, std::span<const std::uint8_t> starts, std::size_t bins) {
   if (x.size() != starts.size()) throw std::invalid_argument("conditional: x and avalanche flags differ in length");
   if (x.size() < 2 || bins == 0) throw std::invalid_argument("conditional: needs at least 2 intervals and 1 bin");
+  if (bins > max_conditional_bins)
+    throw std::invalid_argument(fmt::format("conditional: {} bins is more than the limit of {}", bins, max_conditional_bins));
   Conditional c;
   c.n_pairs = x.size() - 1;
   std::vector<double> before;  // x preceding each avalanche start

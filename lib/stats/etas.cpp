@@ -144,9 +144,10 @@ EtasFit fit_etas(const EtasData& data, const EtasOptions& options) {
   Kernel k;
   std::vector<double> w;
   std::size_t evaluations = 0;
+  constexpr double alpha_bound = 20.0, p_lo = -2.0, p_hi = 10.0;
   const auto negprofile = [&](const Eigen::VectorXd& x) {
     const double c = std::exp(x(0));
-    if (!(c > 0.0) || !std::isfinite(c) || std::abs(x(1)) > 20.0 || x(2) < -2.0 || x(2) > 10.0) return inf;
+    if (!(c > 0.0) || !std::isfinite(c) || std::abs(x(1)) > alpha_bound || x(2) < p_lo || x(2) > p_hi) return inf;
     ++evaluations;
     evaluate(pr, c, x(1), x(2), k, w);
     double mu = 0.0, K = 0.0;
@@ -175,7 +176,21 @@ EtasFit fit_etas(const EtasData& data, const EtasOptions& options) {
   fit.params.p = best.x(2);
   evaluate(pr, fit.params.c, fit.params.alpha, fit.params.p, k, w);
   fit.loglikelihood = profile(k, pr.duration, options.fit_mu, fit.params.mu, fit.params.K);
-  fit.converged = best.converged;
+  if (!best.converged)
+    fit.warnings.push_back(fmt::format("ETAS fit: the optimiser did not meet its tolerances in {} evaluations",
+                                       best.evaluations));
+  if (std::abs(fit.params.alpha) >= alpha_bound - 1e-3)
+    fit.warnings.push_back(fmt::format("ETAS fit: alpha = {:.6g} at its bound {}{}", fit.params.alpha,
+                                       fit.params.alpha < 0 ? "-" : "", alpha_bound));
+  if (fit.params.p <= p_lo + 1e-3) fit.warnings.push_back(fmt::format("ETAS fit: p = {:.6g} at its bound {}", fit.params.p, p_lo));
+  if (fit.params.p >= p_hi - 1e-3) fit.warnings.push_back(fmt::format("ETAS fit: p = {:.6g} at its bound {}", fit.params.p, p_hi));
+  if (fit.params.c <= 1e-12 * scale)
+    fit.warnings.push_back(fmt::format("ETAS fit: c = {:.6g} ran to its bound 0 (below 1e-12 of T - S)", fit.params.c));
+  if (fit.params.c >= 1e6 * scale)
+    fit.warnings.push_back(fmt::format("ETAS fit: c = {:.6g} ran off to infinity (above 1e6 (T - S))", fit.params.c));
+  fit.converged = best.converged && fit.warnings.empty();
+  if (options.fit_mu && !(fit.params.mu > 0.0))
+    fit.warnings.push_back("ETAS fit: mu = 0 at its lower bound (no background rate is needed; its error is undefined)");
   fit.n_target = n;
   fit.n_history = pr.n_history;
   const bool mu_free = options.fit_mu && fit.params.mu > 0.0;
@@ -206,6 +221,9 @@ EtasFit fit_etas(const EtasData& data, const EtasOptions& options) {
     fit.std = {mu_free ? sd(0) : 0.0, sd(off), sd(off + 1), sd(off + 2), sd(off + 3)};
   }
   if (options.fit_mu && !mu_free) fit.std.mu = nan;  // μ on its boundary: no Gaussian error
+  if (!lu.isInvertible())
+    fit.warnings.push_back("ETAS fit: the observed information is singular (a parameter is not identified by the "
+                           "data); standard errors are undefined");
   fit.evaluations = evaluations;
   return fit;
 }

@@ -59,11 +59,15 @@ OmoriFit fit_omori(std::span<const double> times, std::span<const Window> window
       throw std::invalid_argument(fmt::format("Omori fit: bad window [{}, {}] (need 0 <= start < end)", w.start, w.end));
     span_lo = std::min(span_lo, w.start), span_hi = std::max(span_hi, w.end);
   }
+  const auto [t_lo, t_hi] = std::ranges::minmax(times);
+  if (t_lo == t_hi)
+    throw std::invalid_argument(fmt::format("Omori fit: all {} event times are equal (t = {}); there is no decay to fit", n, t_lo));
   const auto N = static_cast<double>(n);
+  constexpr double p_lo = -2.0, p_hi = 10.0;
   // Profile log-likelihood in θ = (ln c, p) with K = N/ΣA.
   const auto profile = [&](const Eigen::VectorXd& th) {
     const double c = std::exp(th(0)), p = th(1);
-    if (!(c > 0.0) || !std::isfinite(c) || p < -2.0 || p > 10.0) return inf;
+    if (!(c > 0.0) || !std::isfinite(c) || p < p_lo || p > p_hi) return inf;
     double area = 0.0;
     for (const Window& w : windows) area += omori_integral(c, p, w.start, w.end);
     if (!(area > 0.0) || !std::isfinite(area)) return inf;
@@ -87,7 +91,17 @@ OmoriFit fit_omori(std::span<const double> times, std::span<const Window> window
   for (const Window& w : windows) area += omori_integral(fit.c, fit.p, w.start, w.end);
   fit.K = N / area;
   fit.n = n;
-  fit.converged = best.converged;
+  if (!best.converged)
+    fit.warnings.push_back(fmt::format("Omori fit: the optimiser did not meet its tolerances in {} evaluations",
+                                       best.evaluations));
+  if (fit.p <= p_lo + 1e-3) fit.warnings.push_back(fmt::format("Omori fit: p = {:.6g} at its bound {}", fit.p, p_lo));
+  if (fit.p >= p_hi - 1e-3) fit.warnings.push_back(fmt::format("Omori fit: p = {:.6g} at its bound {}", fit.p, p_hi));
+  if (fit.c <= 1e-12 * scale)
+    fit.warnings.push_back(fmt::format("Omori fit: c = {:.6g} ran to its bound 0 (below 1e-12 of the span {:.6g})", fit.c, scale));
+  if (fit.c >= 1e6 * scale)
+    fit.warnings.push_back(fmt::format("Omori fit: c = {:.6g} ran off to infinity (above 1e6 times the span {:.6g}): "
+                                       "the rate is flat, c and p are not identified", fit.c, scale));
+  fit.converged = best.converged && fit.warnings.empty();
   fit.loglikelihood = omori_loglikelihood(times, windows, fit.K, fit.c, fit.p);
   fit.aic = -2.0 * fit.loglikelihood + 2.0 * 3.0;
   // Observed information in φ = (ln K, ln c, p), mapped to (K, c, p) with J = diag(K, c, 1)
@@ -107,6 +121,8 @@ OmoriFit fit_omori(std::span<const double> times, std::span<const Window> window
     fit.p_std = std::sqrt(std::max(fit.covariance(2, 2), 0.0));
   } else {
     fit.K_std = fit.c_std = fit.p_std = std::numeric_limits<double>::quiet_NaN();
+    fit.warnings.push_back("Omori fit: the observed information is singular (a parameter is not identified by the "
+                           "data); standard errors are undefined");
   }
   return fit;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Private (power-law estimators): small derivative-free optimisers and root finders (no Boost, no allocation).
+// Private (power-law estimators): one-dimensional optimiser and root finder (no Boost, no allocation).
+// Two-dimensional fits use the Nelder-Mead of gouge/stats/optimize.hpp.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -75,66 +76,6 @@ double maximize_golden(F&& f, double a, double b, double tolerance = 1e-12) {
     }
   }
   return 0.5 * (a + b);
-}
-
-/// Maximiser of f(x, y) by Nelder-Mead from `start` with initial steps `step`. NaN values count
-/// as −∞, so infeasible points are simply rejected.
-template <class F>
-std::pair<std::array<double, 2>, double> maximize_nelder_mead(F&& f, std::array<double, 2> start,
-                                                              std::array<double, 2> step, int max_evaluations = 4000) {
-  using P = std::array<double, 2>;
-  auto value = [&](const P& p) {
-    const double v = f(p[0], p[1]);
-    return std::isnan(v) ? -HUGE_VAL : v;
-  };
-  std::array<P, 3> x = {start, P{start[0] + step[0], start[1]}, P{start[0], start[1] + step[1]}};
-  std::array<double, 3> v = {value(x[0]), value(x[1]), value(x[2])};
-  int evaluations = 3;
-  while (evaluations < max_evaluations) {
-    // Order best (largest) first.
-    for (int i = 0; i < 2; ++i)
-      for (int j = 0; j < 2 - i; ++j)
-        if (v[static_cast<std::size_t>(j)] < v[static_cast<std::size_t>(j + 1)]) {
-          std::swap(v[static_cast<std::size_t>(j)], v[static_cast<std::size_t>(j + 1)]);
-          std::swap(x[static_cast<std::size_t>(j)], x[static_cast<std::size_t>(j + 1)]);
-        }
-    const double spread = std::abs(v[0] - v[2]);
-    const double size = std::max(std::abs(x[0][0] - x[2][0]) + std::abs(x[0][1] - x[2][1]),
-                                 std::abs(x[0][0] - x[1][0]) + std::abs(x[0][1] - x[1][1]));
-    if (spread <= 1e-13 * (1.0 + std::abs(v[0])) && size < 1e-9) break;
-    const P centre = {0.5 * (x[0][0] + x[1][0]), 0.5 * (x[0][1] + x[1][1])};
-    auto along = [&](double t) { return P{centre[0] + t * (x[2][0] - centre[0]), centre[1] + t * (x[2][1] - centre[1])}; };
-    const P reflected = along(-1.0);
-    const double vr = value(reflected);
-    ++evaluations;
-    if (vr > v[0]) {
-      const P expanded = along(-2.0);
-      const double ve = value(expanded);
-      ++evaluations;
-      if (ve > vr) { x[2] = expanded; v[2] = ve; } else { x[2] = reflected; v[2] = vr; }
-    } else if (vr > v[1]) {
-      x[2] = reflected;
-      v[2] = vr;
-    } else {
-      const P contracted = vr > v[2] ? along(-0.5) : along(0.5);
-      const double vc = value(contracted);
-      ++evaluations;
-      if (vc > std::max(vr, v[2])) {
-        x[2] = contracted;
-        v[2] = vc;
-      } else {
-        for (std::size_t i = 1; i < 3; ++i) {
-          x[i] = {0.5 * (x[0][0] + x[i][0]), 0.5 * (x[0][1] + x[i][1])};
-          v[i] = value(x[i]);
-        }
-        evaluations += 2;
-      }
-    }
-  }
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < 3; ++i)
-    if (v[i] > v[best]) best = i;
-  return {x[best], v[best]};
 }
 
 }  // namespace gouge::stats::detail

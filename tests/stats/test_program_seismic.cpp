@@ -10,11 +10,13 @@
 
 #include "support/run_program.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 namespace fs = std::filesystem;
@@ -160,4 +162,151 @@ TEST_CASE("gouge-stats seismic subcommands refuse bad input with a message namin
   CHECK(j.at("p").is_null());
   CHECK(j.at("warnings").size() == 2);
   CHECK(j.at("n_sequences").get<int>() == 2);
+}
+
+TEST_CASE("gouge-stats: numeric options are validated, naming the option") {
+  const std::string ts = write_temp("ts_opts.csv", "time,strain,kinetic_energy,k0\n0,0,0,1\n1,0.1,5,1\n2,0.2,5,1\n3,0.3,0,1\n4,0.4,0,1\n");
+  const std::string ev = write_temp("ev_opts.csv", "start_time,released_energy\n1,100\n2,1\n3,100\n4,2\n");
+  const std::string sapp = data("main2003JUL26.csv");
+  const std::string mags = data("simulated_magnitudes.csv") + " --column 'b_value = 1'";
+  struct Case {
+    std::string args, option;
+  };
+  const std::vector<Case> cases = {
+      {"avalanches " + ts + " --threshold nan", "--threshold"},
+      {"avalanches " + ts + " --threshold inf", "--threshold"},
+      {"avalanches " + ts + " --threshold-factor nan", "--threshold-factor"},
+      {"avalanches " + ts + " --threshold-factor -1", "--threshold-factor"},
+      {"avalanches " + ts + " --threshold 1 --shear-rate nan", "--shear-rate"},
+      {"avalanches " + ts + " --threshold 1 --min-gap nan", "--min-gap"},
+      {"avalanches " + ts + " --sweep nan,1", "--sweep"},
+      {"avalanches " + ts + " --sweep 1,2 --sweep-gaps 0,nan", "--sweep-gaps"},
+      {"etas " + sapp + " --mz nan", "--mz"},
+      {"etas " + sapp + " --start nan", "--start"},
+      {"omori " + sapp + " --end nan", "--end"},
+      {"omori " + sapp + " --mag-threshold nan", "--mag-threshold"},
+      {"aftershocks " + ev + " --start nan", "--start"},
+      {"aftershocks " + ev + " --ratio nan", "--ratio"},
+      {"aftershocks " + ev + " --bins-per-decade 1e300", "--bins-per-decade"},
+      {"bvalue " + mags + " --dm nan", "--dm"},
+      {"bvalue " + mags + " --dmc nan", "--dmc"},
+      {"bvalue " + mags + " --mc-correction nan", "--mc-correction"},
+      {"bvalue " + mags + " --mc nan", "--mc"},
+      {"conditional " + ts + " " + ev + " --dgamma nan", "--dgamma"},
+      {"conditional " + ts + " " + ev + " --bins 4000000000", "--bins"},
+      {"powerlaw " + data("continuous_data.txt") + " --xmin nan", "--xmin"},
+      {"powerlaw " + data("continuous_data.txt") + " --scale nan", "--scale"},
+      {"powerlaw " + data("continuous_data.txt") + " --bootstrap 100000000000", "--bootstrap"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.args);
+    const Result r = run(c.args + " --json");
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, Catch::Contains(c.option));
+  }
+  // The messages say what is wrong.
+  CHECK_THAT(run("avalanches " + ts + " --threshold nan").err, Catch::Contains("not a finite number"));
+  CHECK_THAT(run("powerlaw " + data("continuous_data.txt") + " --xmin 0").err,
+             Catch::Contains("--xmin") && Catch::Contains("must be > 0"));
+}
+
+TEST_CASE("gouge-stats: no option makes memory grow without bound; misleading messages fixed") {
+  const std::string mags = data("simulated_magnitudes.csv") + " --column 'b_value = 1'";
+  // gr with a tiny bin width would need ~10^9 bins: refused with the limit named.
+  for (const char* dm : {"1e-8", "1e-9"}) {
+    const Result r = run("gr " + mags + " --mc 0 --dm " + dm + " --json");
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("limit") && Catch::Contains("dm"));
+  }
+  const Result st = run("bvalue " + mags + " --mc stability --dm 1e-9 --json");
+  CHECK(st.status == 1);
+  CHECK_THAT(st.err, Catch::Contains("limit"));
+  // bvalue with a bin width far below the resolution of the data is the continuous estimate (the
+  // bin index used to overflow a 64-bit integer and give a wrong Mc and b).
+  const json continuous = run_json("bvalue " + mags + " --mc 0 --dm 0");
+  const json tiny = run_json("bvalue " + mags + " --mc 0 --dm 1e-20");
+  CHECK(tiny.at("b").get<double>() == Approx(continuous.at("b").get<double>()).epsilon(1e-9));
+  CHECK(tiny.at("n").get<int>() == continuous.at("n").get<int>());
+  const auto m = gs::read_table(std::string(GOUGE_SOURCE_DIR) + "/tests/stats/data/simulated_magnitudes.csv").column("b_value = 1");
+  const json maxc = run_json("bvalue " + mags + " --mc maxc --dm 1e-20");
+  // Every magnitude is its own bin: maximum curvature picks the smallest (first mode).
+  CHECK(maxc.at("mc").get<double>() == Approx(*std::min_element(m.begin(), m.end())).epsilon(1e-12));
+  CHECK(std::isfinite(maxc.at("b").get<double>()));
+  // conditional: a bin count above 10^6 is refused (usage error), 10^6 itself is accepted by the option.
+  // omori/etas: start after end says so; an absurd end is refused; all times equal is refused with the reason.
+  const std::string sapp = data("main2003JUL26.csv");
+  Result r = run("omori " + sapp + " --start 5 --end 2 --json");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Catch::Contains("start > end"));
+  CHECK_THAT(r.err, !Catch::Contains("at least 3"));
+  r = run("etas " + sapp + " --mag-threshold 2.5 --start 5 --end 2 --json");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Catch::Contains("start > end"));
+  r = run("etas " + sapp + " --mag-threshold 2.5 --mz 6.2 --start 0.01 --end 1e300 --json");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Catch::Contains("--end") && Catch::Contains("unreasonable"));
+  r = run("omori " + sapp + " --mag-threshold 2.5 --start 0.01 --end 1e300 --json");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Catch::Contains("unreasonable"));
+  r = run("omori " + write_temp("same_times.csv", "time\n5\n5\n5\n5\n5\n") + " --json");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Catch::Contains("same_times.csv") && Catch::Contains("all 5 event times are equal"));
+}
+
+TEST_CASE("gouge-stats: fits at a bound or not converged say so") {
+  // An accelerating cluster after one event: the Omori rate wants to increase (p runs to its
+  // lower bound -2, c to 0); ETAS with mu = 0 pushes p to its upper bound 10.
+  std::string csv = "time,magnitude\n0,6\n100,1\n";
+  double t = 100.0;
+  for (int i = 0; i < 40; ++i) {
+    t += 0.02 * std::pow(1.15, i);
+    csv += std::to_string(t) + ",1\n";
+  }
+  const std::string file = write_temp("cluster.csv", csv);
+  Result r = run("omori " + file + " --json");
+  REQUIRE(r.status == 0);
+  json o = json::parse(r.out);
+  CHECK_FALSE(o.at("converged").get<bool>());
+  REQUIRE_FALSE(o.at("warnings").empty());
+  CHECK_THAT(o.at("warnings")[0].get<std::string>(), Catch::Contains("p = -2 at its bound -2"));
+  CHECK_THAT(r.err, Catch::Contains("warning") && Catch::Contains("cluster.csv"));
+  r = run("etas " + file + " --start 100.001 --mz 1 --no-background --json");
+  REQUIRE(r.status == 0);
+  const json e = json::parse(r.out);
+  CHECK_FALSE(e.at("converged").get<bool>());
+  bool names_p = false;
+  for (const auto& w : e.at("warnings")) names_p = names_p || w.get<std::string>().find("p = 10 at its bound 10") != std::string::npos;
+  CHECK(names_p);
+  // The published fits converge inside their bounds and carry no warning.
+  const json ref = run_json("etas " + data("main2003JUL26.csv") + " --mag-threshold 2.5 --mz 6.2 --start 0.01 --end 18.68 --no-background");
+  CHECK(ref.at("converged").get<bool>());
+  CHECK(ref.at("warnings").empty());
+  o = run_json("omori " + data("main2003JUL26.csv") + " --mag-threshold 2.5 --start 0.01 --end 18.68");
+  CHECK(o.at("converged").get<bool>());
+  CHECK(o.at("warnings").empty());
+}
+
+TEST_CASE("gouge-stats powerlaw --compare: alternatives at their bounds are flagged") {
+  // Moby Dick: the log-normal runs to mu = -10^4 and the stretched exponential to beta -> 0,
+  // the limits in which both become a power law (docs/statistics.md).
+  const Result r = run("powerlaw " + data("words.txt") + " --discrete --compare --json");
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  const json& ln = j.at("compare").at("lognormal");
+  CHECK_FALSE(ln.at("converged").get<bool>());
+  bool mu_named = false;
+  for (const auto& w : ln.at("warnings")) mu_named = mu_named || w.get<std::string>().find("mu = -9") != std::string::npos;
+  CHECK(mu_named);
+  CHECK_THAT(ln.at("warnings").dump(), Catch::Contains("at its bound -10000"));
+  const json& se = j.at("compare").at("stretched_exponential");
+  CHECK_FALSE(se.at("converged").get<bool>());
+  CHECK_THAT(se.at("warnings").dump(), Catch::Contains("beta") && Catch::Contains("0.001"));
+  // The exponential has a closed form and the truncated power law converges here.
+  CHECK(j.at("compare").at("exponential").at("converged").get<bool>());
+  CHECK(j.at("compare").at("truncated_power_law").at("converged").get<bool>());
+  CHECK(j.at("compare").at("truncated_power_law").at("warnings").empty());
+  // The top-level warnings say that those comparisons are not meaningful, and go to stderr.
+  CHECK_THAT(j.at("warnings").dump(), Catch::Contains("lognormal is not meaningful"));
+  CHECK_THAT(r.err, Catch::Contains("not meaningful"));
 }

@@ -13,6 +13,10 @@
 
 namespace gouge::stats {
 
+/// Largest number of magnitude bins (Gutenberg-Richter table, Mc candidates of b-stability) that
+/// the functions below build; a dm that would need more is refused (std::invalid_argument).
+inline constexpr std::size_t max_magnitude_bins = 1'000'000;
+
 /// The estimator of a b-value.
 enum class BMethod {
   classic,        ///< exact MLE for binned magnitudes (Tinti & Mulargia 1987); Aki's when dm = 0
@@ -104,7 +108,8 @@ struct GutenbergRichter {
   double b_lsq = 0.0;                    ///< least-squares slope (sign flipped) of log10 N(≥M)
 };
 
-/// Bins (dm > 0), keeps M ≥ mc − dm/2 and tabulates; throws std::invalid_argument on too few events.
+/// Bins (dm > 0), keeps M ≥ mc − dm/2 and tabulates; throws std::invalid_argument on too few events
+/// or when the range of magnitudes needs more than max_magnitude_bins bins of width dm.
 [[nodiscard]] GutenbergRichter gutenberg_richter(std::span<const double> magnitudes, double mc, double dm);
 
 /// Magnitude of an energy with E ∝ 10^{1.5 M}: M = (2/3) log10(E) (the additive constant does not

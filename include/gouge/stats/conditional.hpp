@@ -13,6 +13,9 @@
 
 namespace gouge::stats {
 
+/// Largest number of bins conditional_probabilities() accepts (memory stays bounded).
+inline constexpr std::size_t max_conditional_bins = 1'000'000;
+
 /// Which quantity conditions the avalanche probability.
 enum class ConditionVariable {
   stiffness,  ///< Δτ/Δγ over the interval (τ from the shear-stress or shear-force column)

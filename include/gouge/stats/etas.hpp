@@ -5,6 +5,8 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
+#include <vector>
 
 namespace gouge::stats {
 
@@ -45,7 +47,12 @@ struct EtasFit {
   std::size_t n_target = 0;      ///< events in [S, T]
   std::size_t n_history = 0;     ///< events before S
   std::size_t evaluations = 0;   ///< kernel evaluations (each O(n²))
-  bool converged = false;        ///< the optimiser met its tolerances
+  /// The optimiser met its tolerances and no parameter ended at a bound of the search
+  /// (|α| ≤ 20, −2 ≤ p ≤ 10, 10⁻¹² ≤ c/(T − S) ≤ 10⁶); `warnings` says why not. μ = 0 with a
+  /// fitted background is a boundary of the model, not of the search: it gets a warning but does not
+  /// make the fit unconverged.
+  bool converged = false;
+  std::vector<std::string> warnings;  ///< one sentence per problem, naming the parameter
 };
 
 /// Maximum-likelihood ETAS fit. (μ, K) are profiled out exactly for given (c, α, p) (the

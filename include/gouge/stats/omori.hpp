@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -38,13 +39,16 @@ struct OmoriFit {
   double loglikelihood = 0.0;                      ///< at the estimate
   double aic = 0.0;                                ///< −2 ln L + 2·3
   std::size_t n = 0;                               ///< events used
-  bool converged = false;                          ///< the optimiser met its tolerances
+  /// The optimiser met its tolerances and no parameter ended at a bound of the search
+  /// (−2 ≤ p ≤ 10; 10⁻¹² ≤ c/span ≤ 10⁶, span the extent of the windows); `warnings` says why not.
+  bool converged = false;
+  std::vector<std::string> warnings;               ///< one sentence per problem, naming the parameter
 };
 
 /// Fits (K, c, p) by maximum likelihood on events in several windows sharing the parameters
 /// (one window per stacked sequence). K = N/Σ A(c, p) in closed form; (ln c, p) by Nelder-Mead from
 /// several starts (coarse), then from the best (fine). Throws std::invalid_argument with fewer than 3
-/// events or an empty window.
+/// events, with all event times equal (no decay to fit), or an empty window.
 [[nodiscard]] OmoriFit fit_omori(std::span<const double> times, std::span<const Window> windows);
 
 /// As above on the events of `times` inside [start, end] (one window).

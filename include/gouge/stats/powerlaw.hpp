@@ -114,6 +114,12 @@ struct LikelihoodRatio {
   double normalized_ratio = 0.0;   ///< R / (√n σ), σ² the variance of the pointwise log ratios
   double p_value = 1.0;            ///< erfc(|R|/√(2nσ²)); nested case: 1 − χ²₁(2|R|) = erfc(√|R|)
   bool nested = false;             ///< true for the truncated power law
+  /// The alternative's fit converged inside its parameter bounds. When false the ratio compares
+  /// the power law with a degenerate or unfinished fit and is not meaningful; `warnings` says why
+  /// (a parameter at its bound: log-normal |μ| ≤ 10⁴, 10⁻⁶ < σ < 10⁶; stretched exponential
+  /// 10⁻³ ≤ β ≤ 20; truncated power law |α| ≤ 20; or the optimiser out of evaluations).
+  bool converged = true;
+  std::vector<std::string> warnings;  ///< one sentence per problem, naming the parameter
 };
 
 /// Fits the alternative by maximum likelihood on the tail of `fit` and compares. Continuous fits
