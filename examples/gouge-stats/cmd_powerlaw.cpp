@@ -1,6 +1,7 @@
 // gouge-stats powerlaw: Clauset-Shalizi-Newman power-law fit of one column.
 #include "command.hpp"
 
+#include <gouge/stats/binning.hpp>
 #include <gouge/stats/powerlaw.hpp>
 #include <gouge/stats/table.hpp>
 
@@ -15,7 +16,9 @@ namespace {
 
 struct PowerlawArgs {
   std::string file, column;
-  bool discrete = false, compare = false, scan = false, strict = false;
+  bool discrete = false, compare = false, scan = false, strict = false, binned = false;
+  double bins_per_decade = 5.0;
+  std::optional<double> binned_x0;
   std::optional<double> xmin;
   double scale = 1.0;
   std::size_t bootstrap = 0;
@@ -105,6 +108,40 @@ void run(const PowerlawArgs& a, const Output& out) {
     }
     j["compare"] = tests;
   }
+  if (a.binned) {
+    // The paper's convention beside the MLE: least-squares slopes of the log-binned histogram of
+    // the same tail (x >= xmin), or from --binned-x0.
+    const double x0 = a.binned_x0.value_or(fit.xmin);
+    try {
+      const LogBinnedSlopes b = log_binned_slopes(values, a.bins_per_decade, x0);
+      const auto line = [](const LogLogLine& l) {
+        return nlohmann::json{{"slope", l.slope},
+                              {"std_error", std::isfinite(l.std_error) ? nlohmann::json(l.std_error) : nlohmann::json()},
+                              {"intercept", l.intercept},
+                              {"r_squared", l.r_squared}};
+      };
+      nlohmann::json lower = nlohmann::json::array(), upper = nlohmann::json::array(), count = nlohmann::json::array();
+      for (const auto& bin : b.bins) {
+        lower.push_back(bin.lower);
+        upper.push_back(bin.upper);
+        count.push_back(bin.count);
+      }
+      j["log_binned"] = {{"bins_per_decade", b.bins_per_decade},
+                         {"x0", b.x0},
+                         {"n", b.n},
+                         {"bins", b.bins.size()},
+                         {"lower", lower},
+                         {"upper", upper},
+                         {"count", count},
+                         {"per_bin", line(b.per_bin)},
+                         {"per_unit_x", line(b.per_unit_x)},
+                         {"alpha_per_bin", 1.0 - b.per_bin.slope},
+                         {"alpha_per_unit_x", -b.per_unit_x.slope}};
+    } catch (const std::invalid_argument& e) {
+      j["log_binned"] = nullptr;
+      warnings.add(fmt::format("{}: log-binned slopes: {}", a.file, e.what()));
+    }
+  }
   if (a.scan) {
     nlohmann::json curve = nlohmann::json::array();
     for (const auto& p : scan_xmin(values, a.discrete))
@@ -133,6 +170,13 @@ void run(const PowerlawArgs& a, const Output& out) {
       sub.add_option("--seed", a->seed, "Bootstrap seed");
       sub.add_flag("--compare", a->compare, "Likelihood-ratio tests against exponential, stretched exponential, "
                                             "log-normal and truncated power law");
+      sub.add_flag("--binned", a->binned,
+                   "Also the least-squares slopes of the log-binned histogram, per bin and per unit x (key log_binned)");
+      sub.add_option("--bins-per-decade", a->bins_per_decade, "Logarithmic bins a decade for --binned")
+          ->capture_default_str()
+          ->check(finite_in(0.1, 1000.0));
+      sub.add_option("--binned-x0", a->binned_x0, "Lowest bin edge for --binned (default: the fitted xmin)")
+          ->check(finite_positive());
       sub.add_flag("--scan", a->scan, "Also print the exponent-against-xmin curve (key scan)");
       auto out = add_output_options(sub);
       sub.callback([a, out] { run(*a, *out); });

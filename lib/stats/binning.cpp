@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace gouge::stats {
@@ -82,6 +83,51 @@ LineFit least_squares_loglog(std::span<const LogBin> bins) {
     y.push_back(std::log10(b.density));
   }
   return least_squares(x, y);
+}
+
+namespace {
+LogLogLine loglog_line(std::span<const double> x, std::span<const double> y) {
+  const LineFit f = least_squares(x, y);
+  LogLogLine line{f.slope, std::numeric_limits<double>::quiet_NaN(), f.intercept, f.r_squared};
+  if (x.size() > 2) {
+    double mx = 0.0;
+    for (const double v : x) mx += v;
+    mx /= static_cast<double>(x.size());
+    double sxx = 0.0, ssr = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      sxx += (x[i] - mx) * (x[i] - mx);
+      const double r = y[i] - (f.intercept + f.slope * x[i]);
+      ssr += r * r;
+    }
+    line.std_error = std::sqrt(ssr / static_cast<double>(x.size() - 2) / sxx);
+  }
+  return line;
+}
+}  // namespace
+
+LogBinnedSlopes log_binned_slopes(std::span<const double> values, double bins_per_decade, std::optional<double> x0) {
+  if (values.empty()) throw std::invalid_argument("log-binned slopes: no values");
+  const double origin = x0.value_or(*std::ranges::min_element(values));
+  std::vector<double> kept;
+  for (const double v : values)
+    if (v >= origin) kept.push_back(v);
+  if (kept.empty()) throw std::invalid_argument(fmt::format("log-binned slopes: no values >= x0 = {}", origin));
+  LogBinnedSlopes s;
+  s.bins_per_decade = bins_per_decade;
+  s.x0 = origin;
+  s.n = kept.size();
+  s.bins = log_binned_pdf(kept, bins_per_decade, origin);
+  if (s.bins.size() < 2)
+    throw std::invalid_argument(fmt::format("log-binned slopes: {} non-empty bin(s); need at least 2", s.bins.size()));
+  std::vector<double> lx, lc, ld;
+  for (const auto& b : s.bins) {
+    lx.push_back(std::log10(b.centre));
+    lc.push_back(std::log10(static_cast<double>(b.count)));
+    ld.push_back(std::log10(b.density));
+  }
+  s.per_bin = loglog_line(lx, lc);
+  s.per_unit_x = loglog_line(lx, ld);
+  return s;
 }
 
 }  // namespace gouge::stats

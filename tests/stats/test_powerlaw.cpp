@@ -366,3 +366,34 @@ TEST_CASE("binning: log bins, CCDF and the least-squares slope") {
   CHECK(exact.r_squared == 1.0);
   CHECK_THROWS_AS(gs::log_binned_pdf(std::vector<double>{1, -1}), std::invalid_argument);
 }
+
+TEST_CASE("binning: log-binned slopes per bin and per unit x against the MLE exponent") {
+  // docs/statistics.md §4: for p(x) ∝ x^−α the per-unit-x slope estimates −α, the per-bin slope
+  // 1 − α (the paper's "number of avalanches" on logarithmic bins), and they differ by exactly 1.
+  for (const double alpha : {1.5, 1.87, 2.5}) {
+    INFO("alpha " << alpha);
+    const auto x = pareto_sample(43, 200000, 1.0, alpha);
+    const auto s = gs::log_binned_slopes(x, 5.0);
+    INFO("per bin " << s.per_bin.slope << " +- " << s.per_bin.std_error << ", per unit x " << s.per_unit_x.slope
+                    << ", bins " << s.bins.size());
+    CHECK(s.n == x.size());
+    CHECK(s.x0 == *std::min_element(x.begin(), x.end()));
+    CHECK_THAT(s.per_unit_x.slope, WithinAbs(-alpha, 0.1));
+    CHECK_THAT(s.per_bin.slope, WithinAbs(1.0 - alpha, 0.1));
+    CHECK_THAT(s.per_bin.slope - s.per_unit_x.slope, WithinAbs(1.0, 1e-9));
+    CHECK_THAT(s.per_bin.std_error, WithinRel(s.per_unit_x.std_error, 1e-6));
+    CHECK(s.per_bin.std_error > 0.0);
+    CHECK(s.per_bin.std_error < 0.1);
+    // The MLE on the same data is far sharper.
+    const auto f = gs::fit_power_law(x, options(false, 1.0));
+    CHECK_THAT(f.alpha, WithinAbs(alpha, 4.0 * f.sigma));
+  }
+  // x0 above the smallest value bins only the tail; two bins give a slope without an error.
+  const auto two = gs::log_binned_slopes(std::vector<double>{1, 1, 1, 1, 2, 20}, 1.0, 1.0);
+  CHECK(two.bins.size() == 2);
+  CHECK_THAT(two.per_bin.slope, WithinAbs(std::log10(1.0 / 5.0), 1e-12));
+  CHECK(std::isnan(two.per_bin.std_error));
+  const auto tail = gs::log_binned_slopes(std::vector<double>{0.5, 1, 3, 10, 30}, 1.0, 1.0);
+  CHECK(tail.n == 4);
+  CHECK_THROWS_AS(gs::log_binned_slopes(std::vector<double>{1, 1.1}, 1.0), std::invalid_argument);
+}

@@ -325,3 +325,29 @@ TEST_CASE("gouge-stats avalanches: --events refuses a directory and never leaves
   CHECK(left == std::vector<std::string>{"SOME_DIRECTORY"});
   CHECK(fs::is_empty(parent / "SOME_DIRECTORY"));
 }
+
+TEST_CASE("gouge-stats powerlaw --binned: the paper's log-binned slopes beside the MLE") {
+  auto r = run("powerlaw " + data("continuous_data.txt") + " --binned --bins-per-decade 5 --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& b = j.at("log_binned");
+  CHECK(b.at("x0").get<double>() == j.at("xmin").get<double>());
+  CHECK(b.at("n").get<int>() == j.at("n_tail").get<int>());
+  CHECK(b.at("bins").get<std::size_t>() == b.at("count").size());
+  CHECK(b.at("lower").size() == b.at("count").size());
+  CHECK(b.at("upper").size() == b.at("count").size());
+  int total = 0;
+  for (const auto& c : b.at("count")) total += c.get<int>();
+  CHECK(total == j.at("n_tail").get<int>());
+  const double per_bin = b.at("per_bin").at("slope").get<double>();
+  const double per_x = b.at("per_unit_x").at("slope").get<double>();
+  CHECK(std::abs(per_bin - per_x - 1.0) < 1e-9);
+  CHECK(b.at("per_bin").at("std_error").get<double>() > 0.0);
+  CHECK(std::abs(b.at("alpha_per_unit_x").get<double>() + per_x) < 1e-15);
+  CHECK(std::abs(b.at("alpha_per_bin").get<double>() - (1.0 - per_bin)) < 1e-15);
+  // Both conventions agree with the MLE alpha (2.53) to within a tenth on this clean power law.
+  CHECK(std::abs(b.at("alpha_per_unit_x").get<double>() - j.at("alpha").get<double>()) < 0.15);
+  // Without --binned the key is absent; a bad --bins-per-decade is refused.
+  CHECK_FALSE(nlohmann::json::parse(run("powerlaw " + data("continuous_data.txt") + " --json").out).contains("log_binned"));
+  CHECK(run("powerlaw " + data("continuous_data.txt") + " --binned --bins-per-decade nan").status == 2);
+}

@@ -50,4 +50,34 @@ struct LineFit {
 /// exponent is −slope.
 [[nodiscard]] LineFit least_squares_loglog(std::span<const LogBin> bins);
 
+/// A least-squares line on a log-log histogram, with the standard error of its slope.
+struct LogLogLine {
+  double slope = 0.0;      ///< slope of log10 y against log10 (bin centre)
+  double std_error = 0.0;  ///< its ordinary least-squares standard error √(s²/Sxx), s² = SSR/(m − 2); NaN for m = 2
+  double intercept = 0.0;  ///< intercept (log10 units)
+  double r_squared = 0.0;  ///< coefficient of determination
+};
+
+/// Least-squares slopes of a log-binned histogram in the two conventions found in papers
+/// (docs/statistics.md §4). For a density p(x) ∝ x^−α:
+///  - per bin: log10 of the raw count of each logarithmic bin; a bin [x, x·r) holds ∝ x^{1−α}
+///    values, so the slope estimates 1 − α;
+///  - per unit x: log10 of the density count/(N·width); the slope estimates −α.
+/// On the same bins the two slopes differ by exactly 1 (width ∝ centre) and have the same error.
+/// Least-squares errors on log bins are not trustworthy (Goldstein et al. 2004): report these
+/// beside the MLE, never instead of it.
+struct LogBinnedSlopes {
+  double bins_per_decade = 0.0;     ///< B
+  double x0 = 0.0;                  ///< lowest edge; bins [x0·10^{k/B}, x0·10^{(k+1)/B})
+  std::size_t n = 0;                ///< values ≥ x0 that were binned
+  std::vector<LogBin> bins;         ///< the non-empty bins used (empty bins are dropped: log 0)
+  LogLogLine per_bin;               ///< log10 count against log10 centre
+  LogLogLine per_unit_x;            ///< log10 density against log10 centre
+};
+
+/// Bins the values ≥ x0 (default: the smallest value) with `bins_per_decade` bins a decade and
+/// fits both lines; needs at least two non-empty bins (throws std::invalid_argument).
+[[nodiscard]] LogBinnedSlopes log_binned_slopes(std::span<const double> values, double bins_per_decade = 5.0,
+                                                std::optional<double> x0 = {});
+
 }  // namespace gouge::stats
