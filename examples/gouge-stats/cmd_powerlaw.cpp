@@ -16,7 +16,8 @@ namespace {
 
 struct PowerlawArgs {
   std::string file, column;
-  bool discrete = false, compare = false, scan = false, strict = false, binned = false;
+  bool discrete = false, compare = false, scan = false, strict = false, binned = false, exact = false;
+  std::size_t grid = 200;
   double bins_per_decade = 5.0;
   std::optional<double> binned_x0;
   std::optional<double> xmin;
@@ -72,6 +73,8 @@ void run(const PowerlawArgs& a, const Output& out) {
   PowerLawOptions options;
   options.discrete = a.discrete;
   options.xmin = a.xmin;
+  options.exact = a.exact;
+  options.grid_points = a.grid;
   PowerLawFit fit;
   try {
     fit = fit_power_law(values, options);
@@ -82,7 +85,9 @@ void run(const PowerlawArgs& a, const Output& out) {
                       {"n_tail", fit.n_tail},         {"n", fit.n},
                       {"ks_distance", fit.ks_distance}, {"loglikelihood", fit.loglikelihood},
                       {"sigma", fit.sigma},           {"discrete", fit.discrete},
-                      {"column", loaded.column},      {"dropped_nonpositive", loaded.dropped}};
+                      {"column", loaded.column},      {"dropped_nonpositive", loaded.dropped},
+                      {"xmin_search", a.xmin ? "fixed" : (fit.exact_search ? "exact" : "grid")},
+                      {"xmin_candidates", fit.candidates}};
   if (a.bootstrap > 0) {
     const auto b = bootstrap_power_law(values, fit, options, {a.bootstrap, a.seed, a.threads});
     j["p_value"] = b.p_value;
@@ -161,6 +166,11 @@ void run(const PowerlawArgs& a, const Output& out) {
       sub.add_option("--column", a->column, "Column of a CSV file (needed when it has several numeric columns)");
       sub.add_flag("--discrete", a->discrete, "Integer data: discrete power law (Hurwitz zeta)");
       sub.add_option("--xmin", a->xmin, "Fixed xmin (default: minimise the KS distance)")->check(finite_positive());
+      sub.add_flag("--exact", a->exact,
+                   "Scan every candidate xmin (default: exactly up to 10^4 candidates, nested grids beyond)");
+      sub.add_option("--grid", a->grid, "Candidates per level of the nested xmin grid")
+          ->capture_default_str()
+          ->check(CLI::Range(std::size_t{8}, std::size_t{100'000}));
       sub.add_option("--scale", a->scale, "Multiply every value by this factor first")->check(finite_positive());
       sub.add_flag("--strict", a->strict, "Refuse non-positive values instead of dropping them with a warning");
       sub.add_option("--bootstrap", a->bootstrap, "Number of bootstrap sets for the goodness-of-fit p-value (at most 10^7)")

@@ -206,22 +206,72 @@ PowerLawFit fit_distinct(const Distinct& d, const PowerLawOptions& options) {
     return fit;
   }
   const std::size_t min_tail = std::max<std::size_t>(options.min_tail, 2);
+  // Candidates are the distinct indices 0 .. n_candidates − 1 (tails shrink as i grows).
+  std::size_t n_candidates = 0;
+  while (n_candidates + 1 < d.size() && d.above[n_candidates] >= min_tail) ++n_candidates;
   double best = HUGE_VAL;
-  std::size_t best_i = d.size();
+  std::size_t best_i = d.size(), evaluated = 0;
   TailFit best_t;
-  for (std::size_t i = 0; i + 1 < d.size() && d.above[i] >= min_tail; ++i) {
+  const auto evaluate = [&](std::size_t i) {
+    ++evaluated;
     const TailFit t = fit_tail(d, i, discrete);
-    if (std::isnan(t.alpha) || std::isnan(t.loglikelihood)) continue;
+    if (std::isnan(t.alpha) || std::isnan(t.loglikelihood)) return;
     const double ks = ks_tail(d, i, discrete, t, best);
-    if (ks < best) {
+    if (ks < best || (ks == best && i < best_i)) {
       best = ks;
       best_i = i;
       best_t = t;
     }
+  };
+  const bool exact = options.exact || n_candidates <= options.exact_limit;
+  if (exact) {
+    for (std::size_t i = 0; i < n_candidates; ++i) evaluate(i);
+  } else {
+    // Nested grids over the bracket [lo, hi] of candidate indices.
+    const std::size_t points = std::max<std::size_t>(options.grid_points, 8), half = points / 2;
+    std::size_t lo = 0, hi = n_candidates - 1;
+    std::vector<std::size_t> grid;
+    for (;;) {
+      if (hi - lo + 1 <= points) {
+        for (std::size_t i = lo; i <= hi; ++i)
+          if (i != best_i) evaluate(i);
+        break;
+      }
+      grid.clear();
+      const double a = d.log_value[lo], b = d.log_value[hi];
+      for (std::size_t g = 0; g <= half; ++g) {
+        grid.push_back(lo + (hi - lo) * g / half);  // evenly spaced in rank
+        const double v = a + (b - a) * static_cast<double>(g) / static_cast<double>(half);  // in log value
+        const auto it = std::lower_bound(d.log_value.begin() + static_cast<std::ptrdiff_t>(lo),
+                                         d.log_value.begin() + static_cast<std::ptrdiff_t>(hi) + 1, v);
+        grid.push_back(std::min(static_cast<std::size_t>(it - d.log_value.begin()), hi));
+      }
+      const bool have_best = best_i >= lo && best_i <= hi;
+      if (have_best) grid.push_back(best_i);
+      std::ranges::sort(grid);
+      grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+      for (const std::size_t i : grid)
+        if (!(have_best && i == best_i)) evaluate(i);
+      if (best_i < lo || best_i > hi) {  // no usable candidate on this grid: scan the bracket
+        for (std::size_t i = lo; i <= hi; ++i) evaluate(i);
+        break;
+      }
+      const auto p = static_cast<std::size_t>(std::ranges::lower_bound(grid, best_i) - grid.begin());
+      const std::size_t new_lo = grid[p > 0 ? p - 1 : 0], new_hi = grid[std::min(p + 1, grid.size() - 1)];
+      if (new_hi - new_lo >= hi - lo) {  // no progress (cannot happen with rank spacing): scan exactly
+        for (std::size_t i = lo; i <= hi; ++i) evaluate(i);
+        break;
+      }
+      lo = new_lo;
+      hi = new_hi;
+    }
   }
   if (best_i == d.size())
     throw std::invalid_argument(fmt::format("no power-law fit: need at least {} values in a tail with two distinct values", min_tail));
-  return make_fit(d, best_i, discrete, best_t, best);
+  PowerLawFit fit = make_fit(d, best_i, discrete, best_t, best);
+  fit.exact_search = exact;
+  fit.candidates = evaluated;
+  return fit;
 }
 
 }  // namespace

@@ -397,3 +397,46 @@ TEST_CASE("binning: log-binned slopes per bin and per unit x against the MLE exp
   CHECK(tail.n == 4);
   CHECK_THROWS_AS(gs::log_binned_slopes(std::vector<double>{1, 1.1}, 1.0), std::invalid_argument);
 }
+
+TEST_CASE("powerlaw: the nested xmin grid agrees with the exact scan on the reference data sets") {
+  // docs/statistics.md §5: beyond options.exact_limit candidates the xmin search uses nested
+  // grids. Forced here on the published data sets (exact_limit = 0) with coarse grids, the fit must
+  // agree with the exact scan within the statistical uncertainty of α (σ, narrower than the
+  // bootstrap interval that also varies xmin) and reach a KS distance close to the minimum.
+  struct Set {
+    const char* file;
+    bool discrete;
+    double scale;
+  };
+  for (const Set& set : {Set{"continuous_data.txt", false, 1.0}, Set{"blackouts.txt", false, 1e-3},
+                         Set{"fires.txt", false, 1.0}, Set{"words.txt", true, 1.0}, Set{"discrete_data.txt", true, 1.0},
+                         Set{"underflow_regression_test_2.txt", false, 1.0}}) {
+    auto x = data_file(set.file);
+    for (double& v : x) v *= set.scale;
+    gs::PowerLawOptions exact = options(set.discrete);
+    exact.exact = true;
+    const auto fe = gs::fit_power_law(x, exact);
+    CHECK(fe.exact_search);
+    for (const std::size_t points : {std::size_t{16}, std::size_t{50}, std::size_t{200}}) {
+      INFO(set.file << ", grid " << points);
+      gs::PowerLawOptions grid = options(set.discrete);
+      grid.exact_limit = 0;
+      grid.grid_points = points;
+      const auto fg = gs::fit_power_law(x, grid);
+      INFO("exact xmin " << fe.xmin << " alpha " << fe.alpha << " D " << fe.ks_distance << "; grid xmin " << fg.xmin
+                         << " alpha " << fg.alpha << " D " << fg.ks_distance << " candidates " << fg.candidates);
+      CHECK_FALSE(fg.exact_search);
+      CHECK(std::abs(fg.alpha - fe.alpha) <= 2.0 * fe.sigma);
+      CHECK(fg.ks_distance >= fe.ks_distance);  // the exact scan has the minimum
+      CHECK(fg.ks_distance <= 1.5 * fe.ks_distance);
+    }
+  }
+  // The default is exact on these sets (fewer than 10^4 candidates each) ...
+  CHECK(gs::fit_power_law(data_file("continuous_data.txt")).exact_search);
+  // ... and a grid on large samples, with a bounded number of fits.
+  const auto big = pareto_sample(47, 300000, 1.0, 2.2);
+  const auto fb = gs::fit_power_law(big);
+  CHECK_FALSE(fb.exact_search);
+  CHECK(fb.candidates < 1500);
+  CHECK_THAT(fb.alpha, WithinAbs(2.2, 4.0 * fb.sigma));
+}

@@ -31,6 +31,8 @@ struct PowerLawFit {
   double ks_distance = 0.0;   ///< Kolmogorov-Smirnov distance between tail and fit
   double loglikelihood = 0.0; ///< ln L of the tail at α
   double sigma = 0.0;         ///< standard error of α: (α−1)/√n_tail, discrete: from the Fisher information
+  bool exact_search = true;   ///< xmin from every candidate (false: the nested grid of PowerLawOptions)
+  std::size_t candidates = 0; ///< candidates xmin whose fit was evaluated (0 with a fixed xmin)
 };
 
 /// Options of fit_power_law().
@@ -38,12 +40,22 @@ struct PowerLawOptions {
   bool discrete = false;        ///< fit the discrete power law (values must be integers ≥ 1)
   std::optional<double> xmin;   ///< fixed xmin; when empty, xmin minimises the KS distance
   std::size_t min_tail = 2;     ///< candidates xmin keep at least this many values in the tail
+  /// Always scan every candidate xmin (the exact Clauset search). Otherwise the scan is exact only
+  /// when there are at most `exact_limit` candidates, and beyond that it searches nested grids:
+  /// `grid_points` candidates (half evenly spaced in rank, half log-spaced in value) over the
+  /// current bracket, then again inside the two grid intervals around the best one, until the
+  /// bracket holds at most grid_points candidates, which are all evaluated. About
+  /// 3·grid_points fits for 10⁶ distinct values instead of 10⁶ (docs/statistics.md §5).
+  bool exact = false;
+  std::size_t exact_limit = 10'000;  ///< largest number of candidates scanned exactly by default
+  std::size_t grid_points = 200;     ///< candidates per grid level (at least 8)
 };
 
 /// Fits a power law to the data (positive, finite; integers ≥ 1 when discrete). Without a fixed
 /// xmin every distinct value but the largest is a candidate and the smallest KS distance wins
-/// (ties: the smallest xmin). The scan is exact but prunes candidates whose running KS distance
-/// already exceeds the best one. Throws std::invalid_argument on unusable data.
+/// (ties: the smallest xmin); with more than options.exact_limit candidates (and not
+/// options.exact) the candidates are searched on nested grids. Each KS distance stops as soon as
+/// its running maximum exceeds the best one. Throws std::invalid_argument on unusable data.
 [[nodiscard]] PowerLawFit fit_power_law(std::span<const double> data, const PowerLawOptions& options = {});
 
 /// One point of the exponent-against-xmin curve.
