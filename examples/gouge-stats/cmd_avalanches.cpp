@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,7 +18,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include <unistd.h>
 
 namespace gouge::stats::cli {
 namespace {
@@ -46,50 +44,27 @@ constexpr const char* event_header =
 constexpr std::size_t ch_stress = 0, ch_stored = 1, ch_sliding = 2;
 constexpr std::array<const char*, 3> standard_channels = {"shear_stress", "stored_energy", "sliding_fraction"};
 
-/// A file name beside `path` that no other process uses: path.tmp.PID.COUNTER.
-std::filesystem::path unique_temp(const std::filesystem::path& path) {
-  static std::atomic<unsigned> counter{0};
-  return std::filesystem::path(path).concat(fmt::format(".tmp.{}.{}", ::getpid(), counter++));
-}
-
-/// Writes the events as CSV through a uniquely named temporary file renamed into place; the
-/// temporary file is removed on any failure, and an existing directory is refused.
+/// Writes the events as CSV (write_file_atomically: no half-written file, no temporary left).
 void write_events(const std::string& path, const std::vector<Avalanche>& events, const std::vector<Avalanche>& user,
                   const std::array<bool, 3>& have_standard, const std::vector<std::string>& extra) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{}: --events names a directory, expected a file", path));
-  const fs::path temp = unique_temp(path);
-  try {
-    {
-      std::ofstream out(temp);
-      if (!out) throw InputError(fmt::format("{}: cannot open for writing (--events)", temp.string()));
-      out << event_header;
-      for (const auto& e : extra) out << ',' << e << "_before," << e << "_drop";
+  write_file_atomically(path, "--events", [&](std::ostream& out) {
+    out << event_header;
+    for (const auto& e : extra) out << ',' << e << "_before," << e << "_drop";
+    out << '\n';
+    const auto cell = [](bool have, double v) { return have ? fmt::format("{}", v) : std::string(); };
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const Avalanche& ev = events[i];
+      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", ev.start_time, ev.end_time, ev.start_strain,
+                         ev.duration, ev.released_energy, ev.peak, ev.end_strain,
+                         cell(have_standard[ch_stress], ev.extra_drop[ch_stress]),
+                         cell(have_standard[ch_stored], ev.extra_drop[ch_stored]),
+                         cell(have_standard[ch_sliding], ev.extra_before[ch_sliding]), ev.n_samples, ev.size,
+                         ev.n_runs, ev.truncated ? 1 : 0);
+      for (std::size_t c = 0; c < extra.size(); ++c)
+        out << fmt::format(",{},{}", user[i].extra_before[c], user[i].extra_drop[c]);
       out << '\n';
-      const auto cell = [](bool have, double v) { return have ? fmt::format("{}", v) : std::string(); };
-      for (std::size_t i = 0; i < events.size(); ++i) {
-        const Avalanche& ev = events[i];
-        out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", ev.start_time, ev.end_time, ev.start_strain,
-                           ev.duration, ev.released_energy, ev.peak, ev.end_strain,
-                           cell(have_standard[ch_stress], ev.extra_drop[ch_stress]),
-                           cell(have_standard[ch_stored], ev.extra_drop[ch_stored]),
-                           cell(have_standard[ch_sliding], ev.extra_before[ch_sliding]), ev.n_samples, ev.size,
-                           ev.n_runs, ev.truncated ? 1 : 0);
-        for (std::size_t c = 0; c < extra.size(); ++c)
-          out << fmt::format(",{},{}", user[i].extra_before[c], user[i].extra_drop[c]);
-        out << '\n';
-      }
-      if (!out.flush()) throw InputError(fmt::format("{}: write failed", temp.string()));
     }
-    fs::rename(temp, path);
-  } catch (const fs::filesystem_error& e) {
-    fs::remove(temp, ec);
-    throw InputError(fmt::format("{}: cannot write the events file: {}", path, e.code().message()));
-  } catch (...) {
-    fs::remove(temp, ec);
-    throw;
-  }
+  });
 }
 
 bool has_column(const Table& t, const std::string& name) {

@@ -299,9 +299,10 @@ void setup_aftershocks(CLI::App& sub) {
 
 void setup_conditional(CLI::App& sub) {
   struct Options {
-    std::string series, events, variable = "stiffness", start_col = "start_time";
+    std::string series, events, variable = "stiffness", start_col = "start_time", binning = "linear", intervals;
     double dgamma = 0.0016;
     std::size_t bins = 20;
+    std::vector<double> range, strain_window;
   };
   auto o = std::make_shared<Options>();
   sub.add_option("timeseries", o->series, "timeseries.csv of gouge-shear (time, strain, shear_force, normal_force)")
@@ -314,30 +315,68 @@ void setup_conditional(CLI::App& sub) {
   sub.add_option("--bins", o->bins, "Bins of the variable (1 to 10^6)")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, max_bins));
+  sub.add_option("--binning", o->binning, "Bin layout: equal width, equal width in log10 x (x > 0), or quantiles")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"linear", "log", "quantile"}));
+  sub.add_option("--range", o->range, "Bin only x in [LO, HI] (default: the smallest to the largest x)")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(finite_number());
+  sub.add_option("--strain-window", o->strain_window, "Use only the time-series rows with strain in [LO, HI]")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(finite_number());
+  sub.add_option("--intervals", o->intervals, "Write the per-interval table (CSV) to this file");
   auto out = add_output_options(sub);
   sub.callback([o, out] {
     const Table ts = read_table(o->series);
     const Table ev = read_table(o->events);
-    const std::vector<double>& time = ts.column("time");
-    for (std::size_t i = 1; i < time.size(); ++i)
-      if (!(time[i] > time[i - 1]))
+    const std::vector<double>& time_all = ts.column("time");
+    for (std::size_t i = 1; i < time_all.size(); ++i)
+      if (!(time_all[i] > time_all[i - 1]))
         throw InputError(fmt::format("{}:{}: column 'time' must increase, got {} after {}", ts.source, ts.lines[i],
-                                     time[i], time[i - 1]));
+                                     time_all[i], time_all[i - 1]));
+    if (o->range.size() == 2 && !(o->range[0] < o->range[1]))
+      throw InputError(fmt::format("--range {},{}: LO must be below HI", o->range[0], o->range[1]));
+    if (o->strain_window.size() == 2 && !(o->strain_window[0] < o->strain_window[1]))
+      throw InputError(fmt::format("--strain-window {},{}: LO must be below HI", o->strain_window[0], o->strain_window[1]));
     const bool has_stress = std::ranges::find(ts.names, "shear_stress") != ts.names.end();
     const auto variable = o->variable == "friction" ? ConditionVariable::friction : ConditionVariable::stiffness;
     const std::string shear_col = variable == ConditionVariable::stiffness && has_stress ? "shear_stress" : "shear_force";
-    const RunSeries run{time, ts.column("strain"), ts.column(shear_col), ts.column("normal_force"),
-                        ev.column(o->start_col)};
+    // The rows in the strain window (all rows by default).
+    const std::vector<double>& strain_all = ts.column("strain");
+    const std::vector<double>& shear_all = ts.column(shear_col);
+    const std::vector<double>& normal_all = ts.column("normal_force");
+    std::vector<double> time, strain, shear, normal;
+    for (std::size_t i = 0; i < time_all.size(); ++i) {
+      if (o->strain_window.size() == 2 && (strain_all[i] < o->strain_window[0] || strain_all[i] > o->strain_window[1]))
+        continue;
+      time.push_back(time_all[i]);
+      strain.push_back(strain_all[i]);
+      shear.push_back(shear_all[i]);
+      normal.push_back(normal_all[i]);
+    }
+    if (time.size() < 2)
+      throw InputError(fmt::format("{}: {} rows in --strain-window [{}, {}]; need at least 2", ts.source, time.size(),
+                                   o->strain_window[0], o->strain_window[1]));
+    const RunSeries run{time, strain, shear, normal, ev.column(o->start_col)};
     const IntervalSeries s = about(o->series, [&] { return interval_series(run, o->dgamma, variable); });
-    const Conditional c = about(o->events, [&] { return conditional_probabilities(s.x, s.starts, o->bins); });
+    ConditionalOptions copt;
+    copt.bins = o->bins;
+    copt.binning = parse_binning(o->binning);
+    if (o->range.size() == 2) copt.lo = o->range[0], copt.hi = o->range[1];
+    const Conditional c = about(o->events, [&] { return conditional_probabilities(s.x, s.starts, copt); });
     const auto arr = [](const std::vector<double>& v) {
       json a = json::array();
       for (double x : v) a.push_back(fixed(x));
       return a;
     };
     json result{{"variable", o->variable}, {"shear_column", shear_col}, {"dgamma", o->dgamma}, {"dt", s.dt},
-                {"n_intervals", c.n_pairs}, {"n_avalanches", c.n_avalanche}, {"p_a", c.p_a}, {"q", fixed(c.q)},
-                {"r", fixed(c.r)}, {"q_bins", c.q_bins}};
+                {"n_intervals", c.n_pairs}, {"n_outside", c.n_outside}, {"n_avalanches", c.n_avalanche},
+                {"p_a", c.p_a}, {"q", fixed(c.q)}, {"r", fixed(c.r)}, {"q_bins", c.q_bins}, {"binning", o->binning},
+                {"range", {c.edges.front(), c.edges.back()}}, {"n_bins", c.count_x.size()},
+                {"t0", s.t0}, {"n_rows", time.size()}};
+    result["strain_window"] = o->strain_window.size() == 2 ? json(o->strain_window) : json(nullptr);
     result["bins"] = {{"edges", c.edges}, {"centres", c.centres}, {"count_x", c.count_x}, {"count_xa", c.count_xa},
                       {"p_x", arr(c.p_x)}, {"p_x_given_a", arr(c.p_x_given_a)},
                       {"p_a_given_x_bayes", arr(c.p_a_given_x_bayes)}, {"p_a_given_x_direct", arr(c.p_a_given_x_direct)}};
@@ -347,6 +386,25 @@ void setup_conditional(CLI::App& sub) {
                           {"p_value", nf.p_value}, {"n", nf.n}};
     } else {
       result["normal"] = nullptr;
+    }
+    if (!o->intervals.empty()) {
+      // One row per interval k: its time span, x_k, whether an avalanche starts in it, and the pair
+      // (x_{k-1}, A_k) it contributes: the bin of x_{k-1} (empty when out of range, or for k = 0).
+      write_file_atomically(o->intervals, "--intervals", [&](std::ostream& f) {
+        f << "interval,start_time,end_time,x,avalanche_starts,x_previous,bin\n";
+        for (std::size_t k = 0; k < s.x.size(); ++k) {
+          const double t0 = s.t0 + static_cast<double>(k) * s.dt;
+          f << fmt::format("{},{},{},{},{},", k, t0, t0 + s.dt, s.x[k], static_cast<int>(s.starts[k]));
+          if (k > 0) {
+            f << fmt::format("{},", s.x[k - 1]);
+            if (c.pair_bin[k - 1] >= 0) f << c.pair_bin[k - 1];
+          } else {
+            f << ',';
+          }
+          f << '\n';
+        }
+      });
+      result["intervals_file"] = o->intervals;
     }
     out->print(result);
   });

@@ -3,9 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <iostream>
+
+#include <unistd.h>
 
 namespace gouge::stats::cli {
 namespace {
@@ -93,6 +98,30 @@ std::string choose_column(const Table& table, const std::string& requested) {
   for (const auto& n : numeric) list += fmt::format("{}'{}'", list.empty() ? "" : ", ", n);
   throw InputError(fmt::format("{}: {} numeric columns ({}); choose one with --column NAME", table.source,
                                numeric.size(), list));
+}
+
+void write_file_atomically(const std::string& path, const std::string& what,
+                           const std::function<void(std::ostream&)>& write) {
+  namespace fs = std::filesystem;
+  static std::atomic<unsigned> counter{0};
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{}: {} names a directory, expected a file", path, what));
+  const fs::path temp = fs::path(path).concat(fmt::format(".tmp.{}.{}", ::getpid(), counter++));
+  try {
+    {
+      std::ofstream out(temp);
+      if (!out) throw InputError(fmt::format("{}: cannot open for writing ({})", temp.string(), what));
+      write(out);
+      if (!out.flush()) throw InputError(fmt::format("{}: write failed ({})", temp.string(), what));
+    }
+    fs::rename(temp, path);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove(temp, ec);
+    throw InputError(fmt::format("{}: cannot write the file ({}): {}", path, what, e.code().message()));
+  } catch (...) {
+    fs::remove(temp, ec);
+    throw;
+  }
 }
 
 void Warnings::add(std::string text) {

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <ostream>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -59,6 +60,12 @@ inline constexpr std::size_t max_bins = 1'000'000;
 /// only numeric column. Throws InputError listing the numeric columns when there are several
 /// ("choose one with --column NAME"), or the first problem when none is numeric.
 [[nodiscard]] std::string choose_column(const Table& table, const std::string& requested);
+
+/// Writes a file through a uniquely named temporary file beside it (`PATH.tmp.PID.N`) renamed into
+/// place, so that a reader never sees a half-written file; on any failure the temporary file is
+/// removed and InputError names the path (`what` says which option gave it). A directory is refused.
+void write_file_atomically(const std::string& path, const std::string& what,
+                           const std::function<void(std::ostream&)>& write);
 
 /// Warnings of one command run: each is printed on stderr as "gouge-stats: warning: ..." and kept
 /// for the JSON key `warnings`.

@@ -104,37 +104,103 @@ NormalFit normal_fit(std::span<const double> x) {
   return {mean, sd, a2, anderson_darling_normal_p(a2, n), n};
 }
 
+Binning parse_binning(std::string_view name) {
+  if (name == "linear") return Binning::linear;
+  if (name == "log") return Binning::log;
+  if (name == "quantile") return Binning::quantile;
+  throw std::invalid_argument(fmt::format("unknown binning '{}' (expected linear, log or quantile)", name));
+}
+
 Conditional conditional_probabilities(std::span<const double> x, std::span<const std::uint8_t> starts, std::size_t bins) {
+  ConditionalOptions options;
+  options.bins = bins;
+  return conditional_probabilities(x, starts, options);
+}
+
+Conditional conditional_probabilities(std::span<const double> x, std::span<const std::uint8_t> starts,
+                                      const ConditionalOptions& o) {
+  const std::size_t bins = o.bins;
   if (x.size() != starts.size()) throw std::invalid_argument("conditional: x and avalanche flags differ in length");
   if (x.size() < 2 || bins == 0) throw std::invalid_argument("conditional: needs at least 2 intervals and 1 bin");
   if (bins > max_conditional_bins)
     throw std::invalid_argument(fmt::format("conditional: {} bins is more than the limit of {}", bins, max_conditional_bins));
+  if (o.lo && o.hi && !(*o.lo < *o.hi))
+    throw std::invalid_argument(fmt::format("conditional: the range [{}, {}] is empty (need lo < hi)", *o.lo, *o.hi));
+  const bool log_bins = o.binning == Binning::log;
+  if (log_bins && o.lo && !(*o.lo > 0.0))
+    throw std::invalid_argument(fmt::format("conditional: log bins need a positive lower end, got {}", *o.lo));
+  // The pairs in use: x[k−1] inside the range (and > 0 for log bins).
+  const auto usable = [&](double v) {
+    return (!log_bins || v > 0.0) && (!o.lo || v >= *o.lo) && (!o.hi || v <= *o.hi);
+  };
+  std::vector<double> in_range;
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (usable(x[k - 1])) in_range.push_back(x[k - 1]);
   Conditional c;
-  c.n_pairs = x.size() - 1;
+  c.n_pairs = in_range.size();
+  c.n_outside = x.size() - 1 - in_range.size();
+  if (c.n_pairs == 0) throw std::invalid_argument("conditional: no interval has its x in the range");
   std::vector<double> before;  // x preceding each avalanche start
   for (std::size_t k = 1; k < x.size(); ++k)
-    if (starts[k] != 0) before.push_back(x[k - 1]);
+    if (starts[k] != 0 && usable(x[k - 1])) before.push_back(x[k - 1]);
   c.n_avalanche = before.size();
-  if (c.n_avalanche == 0) throw std::invalid_argument("conditional: no interval starts an avalanche");
-  const auto [lo_it, hi_it] = std::ranges::minmax_element(x.first(x.size() - 1));
-  const double lo = *lo_it, hi = *hi_it > *lo_it ? *hi_it : *lo_it + 1.0;
-  const double w = (hi - lo) / static_cast<double>(bins);
+  if (c.n_avalanche == 0) throw std::invalid_argument("conditional: no interval (with x in range) starts an avalanche");
+  const auto [lo_it, hi_it] = std::ranges::minmax_element(in_range);
+  const double lo = o.lo.value_or(*lo_it);
+  double hi = o.hi.value_or(*hi_it);
+  if (!(hi > lo)) hi = log_bins ? lo * 10.0 : lo + 1.0;  // a single value: one decade or one unit
   c.edges.resize(bins + 1);
-  for (std::size_t b = 0; b <= bins; ++b) c.edges[b] = lo + static_cast<double>(b) * w;
-  c.edges[bins] = hi;
-  const auto bin_of = [&](double v) { return std::min(static_cast<std::size_t>((v - lo) / w), bins - 1); };
-  c.count_x.assign(bins, 0);
-  c.count_xa.assign(bins, 0);
+  switch (o.binning) {
+    case Binning::linear:
+      for (std::size_t b = 0; b <= bins; ++b) c.edges[b] = lo + static_cast<double>(b) * ((hi - lo) / static_cast<double>(bins));
+      break;
+    case Binning::log: {
+      const double a = std::log10(lo), w = (std::log10(hi) - a) / static_cast<double>(bins);
+      for (std::size_t b = 0; b <= bins; ++b) c.edges[b] = std::pow(10.0, a + static_cast<double>(b) * w);
+      c.edges[0] = lo;
+      break;
+    }
+    case Binning::quantile: {
+      std::vector<double> sorted = in_range;
+      std::ranges::sort(sorted);
+      const auto m = static_cast<double>(sorted.size() - 1);
+      for (std::size_t b = 0; b <= bins; ++b) {
+        // Linear interpolation between order statistics (type 7 quantiles).
+        const double h = m * static_cast<double>(b) / static_cast<double>(bins);
+        const auto j = static_cast<std::size_t>(std::floor(h));
+        const double frac = h - static_cast<double>(j);
+        c.edges[b] = j + 1 < sorted.size() ? sorted[j] + frac * (sorted[j + 1] - sorted[j]) : sorted.back();
+      }
+      c.edges.front() = lo;
+      c.edges.erase(std::unique(c.edges.begin(), c.edges.end()), c.edges.end());  // ties merge bins
+      if (c.edges.size() < 2) c.edges = {lo, hi};
+      break;
+    }
+  }
+  c.edges.back() = hi;
+  const std::size_t nb = c.edges.size() - 1;
+  const double width = (hi - lo) / static_cast<double>(nb);
+  const auto bin_of = [&](double v) {
+    if (o.binning == Binning::linear) return std::min(static_cast<std::size_t>((v - lo) / width), nb - 1);
+    const auto it = std::ranges::upper_bound(c.edges, v);
+    const auto b = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - c.edges.begin() - 1, 0));
+    return std::min(b, nb - 1);
+  };
+  c.count_x.assign(nb, 0);
+  c.count_xa.assign(nb, 0);
+  c.pair_bin.assign(x.size() - 1, -1);
   for (std::size_t k = 1; k < x.size(); ++k) {
+    if (!usable(x[k - 1])) continue;
     const std::size_t b = bin_of(x[k - 1]);
+    c.pair_bin[k - 1] = static_cast<std::ptrdiff_t>(b);
     ++c.count_x[b];
     if (starts[k] != 0) ++c.count_xa[b];
   }
   const auto np = static_cast<double>(c.n_pairs), na = static_cast<double>(c.n_avalanche);
   c.p_a = na / np;
   std::vector<double> lx, ly;
-  for (std::size_t b = 0; b < bins; ++b) {
-    c.centres.push_back(0.5 * (c.edges[b] + c.edges[b + 1]));
+  for (std::size_t b = 0; b < nb; ++b) {
+    c.centres.push_back(log_bins ? std::sqrt(c.edges[b] * c.edges[b + 1]) : 0.5 * (c.edges[b] + c.edges[b + 1]));
     c.p_x.push_back(static_cast<double>(c.count_x[b]) / np);
     c.p_x_given_a.push_back(static_cast<double>(c.count_xa[b]) / na);
     const bool empty = c.count_x[b] == 0;

@@ -17,6 +17,8 @@
 
 namespace {
 namespace gs = gouge::stats;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 
 std::vector<double> simulated(int column) {
   const auto t = gs::read_table(std::string(GOUGE_SOURCE_DIR) + "/tests/stats/data/simulated_magnitudes.csv");
@@ -243,4 +245,80 @@ TEST_CASE("conditional probabilities end to end: a planted dependence on F_s/F_n
   CHECK(c.n_avalanche == starts.size());
   CHECK(c.q == Approx(q_true).margin(0.05));
   CHECK(c.r == Approx(r_true).margin(0.05));
+}
+
+TEST_CASE("conditional probabilities: range, log and quantile bins") {
+  // A skewed x (log-normal): equal-width bins over the whole range put nearly everything in the
+  // first bins, as in the paper's time series; quantile bins spread the pairs evenly.
+  gs::Rng rng(77);
+  const std::size_t n = 4000;
+  std::vector<double> x(n);
+  std::vector<std::uint8_t> a(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = std::exp(1.2 * gs::normal(rng));
+    if (k > 0) a[k] = gs::uniform01(rng) < std::clamp(0.2 + 0.1 * std::log10(x[k - 1]), 0.01, 0.99) ? 1 : 0;
+  }
+  const auto linear = gs::conditional_probabilities(x, a, 20);
+  // The default layout is unchanged by the new overload.
+  gs::ConditionalOptions o;
+  const auto same = gs::conditional_probabilities(x, a, o);
+  CHECK(same.edges == linear.edges);
+  CHECK(same.count_x == linear.count_x);
+  CHECK(same.n_outside == 0);
+  CHECK(linear.count_x[0] + linear.count_x[1] > n / 2);
+
+  o.binning = gs::Binning::quantile;
+  const auto q = gs::conditional_probabilities(x, a, o);
+  REQUIRE(q.count_x.size() == 20);
+  for (const std::size_t count : q.count_x) CHECK(count >= (n - 1) / 20 - 1);
+  for (const std::size_t count : q.count_x) CHECK(count <= (n - 1) / 20 + 2);
+  for (std::size_t b = 0; b < q.count_x.size(); ++b)
+    if (q.count_x[b] > 0) CHECK_THAT(q.p_a_given_x_bayes[b], WithinAbs(q.p_a_given_x_direct[b], 1e-12));
+  // The planted P(A|x) = 0.2 + 0.1 log10 x is recovered from the evenly filled bins.
+  CHECK_THAT(q.q, WithinAbs(0.1, 0.04));
+
+  o.binning = gs::Binning::log;
+  const auto l = gs::conditional_probabilities(x, a, o);
+  REQUIRE(l.edges.size() == 21);
+  for (std::size_t b = 1; b + 1 < l.edges.size(); ++b)
+    CHECK_THAT(l.edges[b + 1] / l.edges[b], WithinRel(l.edges[1] / l.edges[0], 1e-9));
+  for (std::size_t b = 0; b < l.centres.size(); ++b)
+    CHECK_THAT(l.centres[b], WithinRel(std::sqrt(l.edges[b] * l.edges[b + 1]), 1e-12));
+
+  // A range leaves the pairs outside it out of every probability, and counts them.
+  o.binning = gs::Binning::linear;
+  o.lo = 0.5;
+  o.hi = 2.0;
+  const auto r = gs::conditional_probabilities(x, a, o);
+  std::size_t inside = 0, inside_a = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (x[k - 1] >= 0.5 && x[k - 1] <= 2.0) ++inside, inside_a += a[k];
+  CHECK(r.n_pairs == inside);
+  CHECK(r.n_outside == n - 1 - inside);
+  CHECK(r.n_avalanche == inside_a);
+  CHECK(r.edges.front() == 0.5);
+  CHECK(r.edges.back() == 2.0);
+  std::size_t total = 0;
+  for (const std::size_t count : r.count_x) total += count;
+  CHECK(total == inside);
+  REQUIRE(r.pair_bin.size() == n - 1);
+  for (std::size_t k = 1; k < n; ++k) {
+    const std::ptrdiff_t b = r.pair_bin[k - 1];
+    if (x[k - 1] < 0.5 || x[k - 1] > 2.0) {
+      CHECK(b == -1);
+    } else {
+      REQUIRE(b >= 0);
+      CHECK(x[k - 1] >= r.edges[static_cast<std::size_t>(b)]);
+      CHECK(x[k - 1] <= r.edges[static_cast<std::size_t>(b) + 1]);
+    }
+  }
+  // Log bins need a positive range; an empty range is refused.
+  o.binning = gs::Binning::log;
+  o.lo = -1.0;
+  CHECK_THROWS_AS(gs::conditional_probabilities(x, a, o), std::invalid_argument);
+  o.lo = 3.0;
+  o.hi = 2.0;
+  CHECK_THROWS_AS(gs::conditional_probabilities(x, a, o), std::invalid_argument);
+  CHECK(gs::parse_binning("quantile") == gs::Binning::quantile);
+  CHECK_THROWS_AS(gs::parse_binning("equal"), std::invalid_argument);
 }

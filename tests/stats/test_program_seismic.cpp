@@ -310,3 +310,62 @@ TEST_CASE("gouge-stats powerlaw --compare: alternatives at their bounds are flag
   CHECK_THAT(j.at("warnings").dump(), Catch::Contains("lognormal is not meaningful"));
   CHECK_THAT(r.err, Catch::Contains("not meaningful"));
 }
+
+TEST_CASE("gouge-stats conditional: binning, range, strain window and the per-interval table") {
+  // F_s/F_n rises slowly with occasional spikes (skewed), events every ~50 s.
+  gs::Rng rng(9);
+  std::ostringstream ts, ev;
+  ts << "time,strain,kinetic_energy,k0,shear_force,normal_force\n";
+  for (int i = 0; i <= 20000; ++i) {
+    const double t = i;
+    const double spike = gs::uniform01(rng) < 0.02 ? 3.0 : 0.0;
+    ts << t << ',' << 1e-3 * t << ",0,0," << 0.3 + 0.05 * std::sin(t / 40.0) + spike << ",1\n";
+  }
+  ev << "start_time,released_energy\n";
+  for (double t = 7.0; t < 20000.0; t += 20.0 + 60.0 * gs::uniform01(rng)) ev << t << ",1\n";
+  const std::string series = write_temp("ts_cond.csv", ts.str());
+  const std::string events = write_temp("ev_cond.csv", ev.str());
+  const std::string base = "conditional " + series + " " + events + " --dgamma 0.016 --variable friction";
+  const json lin = run_json(base);
+  CHECK(lin.at("binning") == "linear");
+  CHECK(lin.at("n_outside").get<int>() == 0);
+  const json q = run_json(base + " --binning quantile --bins 10");
+  std::size_t lo_count = 1000000, hi_count = 0, total = 0;
+  for (const auto& c : q.at("bins").at("count_x")) {
+    lo_count = std::min(lo_count, c.get<std::size_t>());
+    hi_count = std::max(hi_count, c.get<std::size_t>());
+    total += c.get<std::size_t>();
+  }
+  CHECK(total == q.at("n_intervals").get<std::size_t>());
+  CHECK(hi_count - lo_count <= 2);
+  const json lg = run_json(base + " --binning log --bins 5");
+  CHECK(lg.at("bins").at("edges").size() == 6);
+  // A range: intervals outside it are counted, not binned.
+  const json r = run_json(base + " --range 0.25,0.35");
+  CHECK(r.at("range")[0].get<double>() == 0.25);
+  CHECK(r.at("range")[1].get<double>() == 0.35);
+  CHECK(r.at("n_outside").get<int>() > 0);
+  CHECK(r.at("n_intervals").get<int>() + r.at("n_outside").get<int>() == lin.at("n_intervals").get<int>());
+  // A strain window: only the rows with strain in [5, 10] (5000 s of the 20000).
+  const json w = run_json(base + " --strain-window 5,10");
+  CHECK(w.at("n_rows").get<int>() == 5001);
+  CHECK(w.at("t0").get<double>() == 5000.0);
+  CHECK(w.at("n_intervals").get<int>() == 311);  // 5000 s / 16 s = 312 intervals, 311 pairs
+  // The per-interval table: one row per interval, pairs with their bin.
+  const auto table_path = gouge::testing::scratch_dir("seismic_prog") / "intervals.csv";
+  const json t = run_json(base + " --range 0.25,0.35 --intervals '" + table_path.string() + "'");
+  const auto tab = gs::read_table(table_path);
+  CHECK(tab.names == std::vector<std::string>{"interval", "start_time", "end_time", "x", "avalanche_starts", "x_previous", "bin"});
+  CHECK(tab.rows() == static_cast<std::size_t>(t.at("n_intervals").get<int>() + t.at("n_outside").get<int>() + 1));
+  const auto& starts = tab.column("avalanche_starts");
+  CHECK(tab.column("x").size() == tab.rows());
+  double sum_starts = 0.0;
+  for (std::size_t k = 1; k < starts.size(); ++k) sum_starts += starts[k];
+  CHECK(sum_starts >= t.at("n_avalanches").get<double>());
+  CHECK(std::abs(tab.column("end_time")[0] - 16.0) < 1e-9);
+  // Bad values are refused: an empty range, a range with nan, a window with nothing in it.
+  CHECK(run(base + " --range 1,0 --json").status == 1);
+  CHECK(run(base + " --range nan,1 --json").status == 2);
+  CHECK(run(base + " --strain-window 100,200 --json").status == 1);
+  CHECK(run(base + " --binning median --json").status == 2);
+}

@@ -8,7 +8,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace gouge::stats {
@@ -63,17 +65,19 @@ struct NormalFit {
 
 /// Binned conditional probabilities.
 struct Conditional {
-  std::size_t n_pairs = 0;             ///< intervals k ≥ 1 (each paired with interval k − 1)
+  std::size_t n_pairs = 0;             ///< intervals k ≥ 1 (each paired with interval k − 1) with x in range
+  std::size_t n_outside = 0;           ///< pairs left out because x was outside the range
   std::size_t n_avalanche = 0;         ///< of which start an avalanche
   double p_a = 0.0;                    ///< P(A) = n_avalanche/n_pairs
-  std::vector<double> edges;           ///< bin edges of x (equal width, min to max of x)
-  std::vector<double> centres;         ///< bin centres
+  std::vector<double> edges;           ///< bin edges of x (by default equal width, min to max of x)
+  std::vector<double> centres;         ///< bin centres (geometric for log bins)
   std::vector<std::size_t> count_x;    ///< pairs with x in the bin
   std::vector<std::size_t> count_xa;   ///< ... followed by an avalanche
   std::vector<double> p_x;             ///< P(x): count_x/n_pairs (probability per bin)
   std::vector<double> p_x_given_a;     ///< P(x|A): count_xa/n_avalanche
   std::vector<double> p_a_given_x_bayes;  ///< P(x|A)P(A)/P(x) (NaN for empty bins)
   std::vector<double> p_a_given_x_direct; ///< count_xa/count_x (NaN for empty bins)
+  std::vector<std::ptrdiff_t> pair_bin;   ///< for k = 1..n−1 (index k − 1): the bin of x[k−1], −1 when outside the range
   double q = 0.0;                      ///< slope of the least-squares fit P(A|x) = q log10 x + r
   double r = 0.0;                      ///< its intercept
   std::size_t q_bins = 0;              ///< bins in that fit (non-empty, centre > 0)
@@ -85,5 +89,29 @@ struct Conditional {
 /// Throws std::invalid_argument when there are fewer than 2 intervals, no avalanche, or bins = 0.
 [[nodiscard]] Conditional conditional_probabilities(std::span<const double> x, std::span<const std::uint8_t> starts,
                                                     std::size_t bins = 20);
+
+/// How the bins of x are laid out.
+enum class Binning {
+  linear,    ///< equal width between the range ends (the paper's, and the default)
+  log,       ///< equal width in log10 x (positive x only; centres are geometric)
+  quantile,  ///< edges at the quantiles of the x in range: about the same number of pairs per bin
+};
+
+/// Parses "linear", "log", "quantile"; throws std::invalid_argument otherwise.
+[[nodiscard]] Binning parse_binning(std::string_view name);
+
+/// Options of the general conditional_probabilities().
+struct ConditionalOptions {
+  std::size_t bins = 20;              ///< number of bins (quantile bins may merge on ties)
+  Binning binning = Binning::linear;  ///< bin layout
+  std::optional<double> lo, hi;       ///< range of x binned (default: the smallest and largest x in use;
+                                      ///< for log bins the smallest positive x)
+};
+
+/// As above with a bin layout and range. Pairs whose x lies outside the range (or is ≤ 0 with log
+/// bins) are left out of every probability and counted in `Conditional::n_outside`; P(A), P(x) and
+/// P(x|A) are over the pairs kept, so Bayes and the direct count still agree exactly.
+[[nodiscard]] Conditional conditional_probabilities(std::span<const double> x, std::span<const std::uint8_t> starts,
+                                                    const ConditionalOptions& options);
 
 }  // namespace gouge::stats
