@@ -80,6 +80,9 @@ json fixed(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 struct MagnitudeOptions {
   std::string file, column, mc = "maxc";
   double dm = 0.1, dmc = 0.0, correction = 0.0;
+  bool from_energy = false;
+  double energy_constant = 0.0;
+  mutable std::string used_column;  // the column read (for the JSON)
   std::string method = "classic";
 };
 
@@ -99,12 +102,31 @@ void add_magnitude_options(CLI::App& sub, MagnitudeOptions& o) {
   sub.add_option("--dm", o.dm, "Magnitude bin width; 0 for continuous magnitudes (at most 10^6 bins over the range)")
       ->capture_default_str()
       ->check(finite_non_negative());
+  sub.add_flag("--from-energy", o.from_energy,
+               "The column holds energies: M = (2/3) log10(E) + --energy-constant (default column: released_energy)");
+  sub.add_option("--energy-constant", o.energy_constant,
+                 "Constant of M = (2/3) log10(E) + C (0; -3.2 is Gutenberg-Richter's for E in joules)")
+      ->capture_default_str()
+      ->check(finite_number());
 }
 
 std::vector<double> read_magnitudes(const MagnitudeOptions& o) {
   const Table t = read_table(o.file);
-  if (o.column.empty() && std::ranges::find(t.names, "magnitude") != t.names.end()) return t.column("magnitude");
-  return t.column(choose_column(t, o.column));
+  const auto has = [&](const char* name) { return std::ranges::find(t.names, name) != t.names.end(); };
+  if (o.from_energy) {
+    o.used_column = !o.column.empty() || !has("released_energy") ? choose_column(t, o.column) : "released_energy";
+    require_positive(t, o.used_column, "energies (--from-energy)");
+    return magnitudes_from_energies(t.column(o.used_column), o.energy_constant);
+  }
+  o.used_column = o.column.empty() && has("magnitude") ? "magnitude" : choose_column(t, o.column);
+  return t.column(o.used_column);
+}
+
+/// The keys every bvalue/gr result carries about its input.
+void add_input_keys(json& j, const MagnitudeOptions& o) {
+  j["column"] = o.used_column;
+  j["from_energy"] = o.from_energy;
+  if (o.from_energy) j["energy_constant"] = o.energy_constant;
 }
 
 double resolve_mc(const MagnitudeOptions& o, std::span<const double> m) {
@@ -129,9 +151,11 @@ void setup_bvalue(CLI::App& sub) {
     const double mc = resolve_mc(*o, m);
     const BMethod method = parse_bmethod(o->method);
     const BValue r = about(o->file, [&] { return b_value(m, {.mc = mc, .dm = o->dm, .dmc = o->dmc, .method = method}); });
-    out->print({{"b", r.b}, {"std", r.std}, {"aki_std", r.aki_std}, {"beta", r.beta}, {"a", r.a}, {"n", r.n},
-                {"n_used", r.n_used}, {"mc", r.mc}, {"dm", o->dm}, {"dmc", o->dmc > 0 ? o->dmc : o->dm},
-                {"method", o->method}, {"energy_pdf_exponent", energy_pdf_exponent(r.b)}});
+    json j{{"b", r.b}, {"std", r.std}, {"aki_std", r.aki_std}, {"beta", r.beta}, {"a", r.a}, {"n", r.n},
+           {"n_used", r.n_used}, {"mc", r.mc}, {"dm", o->dm}, {"dmc", o->dmc > 0 ? o->dmc : o->dm},
+           {"method", o->method}, {"energy_pdf_exponent", energy_pdf_exponent(r.b)}};
+    add_input_keys(j, *o);
+    out->print(j);
   });
 }
 
@@ -147,9 +171,11 @@ void setup_gr(CLI::App& sub) {
     json bins = json::array();
     for (std::size_t i = 0; i < g.magnitudes.size(); ++i)
       bins.push_back({{"m", g.magnitudes[i]}, {"count", g.counts[i]}, {"cumulative", g.cumulative[i]}});
-    out->print({{"a", g.a}, {"b", g.b}, {"std", g.b_std}, {"a_lsq", g.a_lsq}, {"b_lsq", g.b_lsq}, {"mc", mc},
-                {"dm", o->dm}, {"n", g.cumulative.front()}, {"energy_pdf_exponent", energy_pdf_exponent(g.b)},
-                {"bins", bins}});
+    json j{{"a", g.a}, {"b", g.b}, {"std", g.b_std}, {"a_lsq", g.a_lsq}, {"b_lsq", g.b_lsq}, {"mc", mc},
+           {"dm", o->dm}, {"n", g.cumulative.front()}, {"energy_pdf_exponent", energy_pdf_exponent(g.b)},
+           {"bins", bins}};
+    add_input_keys(j, *o);
+    out->print(j);
   });
 }
 

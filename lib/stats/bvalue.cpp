@@ -243,6 +243,20 @@ GutenbergRichter gutenberg_richter(std::span<const double> magnitudes, double mc
 }
 
 double magnitude_from_energy(double energy) noexcept { return 2.0 / 3.0 * std::log10(energy); }
+double magnitude_from_energy(double energy, double constant) noexcept {
+  return 2.0 / 3.0 * std::log10(energy) + constant;
+}
+
+std::vector<double> magnitudes_from_energies(std::span<const double> energies, double constant) {
+  std::vector<double> m(energies.size());
+  for (std::size_t i = 0; i < energies.size(); ++i) {
+    if (!(energies[i] > 0.0) || !std::isfinite(energies[i]))
+      throw std::invalid_argument(fmt::format("magnitudes from energies: value {} ({}) is not a positive energy", i + 1,
+                                              energies[i]));
+    m[i] = magnitude_from_energy(energies[i], constant);
+  }
+  return m;
+}
 double energy_pdf_exponent(double b) noexcept { return 1.0 + 2.0 * b / 3.0; }
 double b_from_energy_pdf_exponent(double c) noexcept { return 1.5 * (c - 1.0); }
 

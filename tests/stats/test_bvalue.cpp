@@ -322,3 +322,25 @@ TEST_CASE("conditional probabilities: range, log and quantile bins") {
   CHECK(gs::parse_binning("quantile") == gs::Binning::quantile);
   CHECK_THROWS_AS(gs::parse_binning("equal"), std::invalid_argument);
 }
+
+TEST_CASE("energies to magnitudes: M = (2/3) log10 E + constant") {
+  CHECK_THAT(gs::magnitude_from_energy(1e3, 0.0), WithinAbs(2.0, 1e-14));
+  CHECK_THAT(gs::magnitude_from_energy(1e3, -3.2), WithinAbs(2.0 - 3.2, 1e-14));
+  CHECK(gs::magnitude_from_energy(1e6) == gs::magnitude_from_energy(1e6, 0.0));
+  const auto m = gs::magnitudes_from_energies(std::vector<double>{1.0, 1e3, 1e-3}, 1.0);
+  REQUIRE(m.size() == 3);
+  CHECK_THAT(m[0], WithinAbs(1.0, 1e-14));
+  CHECK_THAT(m[1], WithinAbs(3.0, 1e-14));
+  CHECK_THAT(m[2], WithinAbs(-1.0, 1e-14));
+  CHECK_THROWS_AS(gs::magnitudes_from_energies(std::vector<double>{1.0, 0.0}), std::invalid_argument);
+  // Energies of a GR catalogue (E = 10^{1.5 M}) give back its b, whatever the constant.
+  gs::Rng rng(17);
+  const auto mags = gr_sample(rng, 5000, 1.0, 2.0);
+  std::vector<double> energy;
+  for (const double x : mags) energy.push_back(std::pow(10.0, 1.5 * x));
+  const auto back = gs::magnitudes_from_energies(energy, 0.0);
+  const auto b0 = gs::b_value(back, {.mc = 2.0, .dm = 0.0});
+  const auto b1 = gs::b_value(gs::magnitudes_from_energies(energy, -3.2), {.mc = 2.0 - 3.2, .dm = 0.0});
+  CHECK_THAT(b0.b, WithinAbs(1.0, 4.0 * b0.std));
+  CHECK_THAT(b1.b, WithinRel(b0.b, 1e-9));
+}

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -368,4 +369,45 @@ TEST_CASE("gouge-stats conditional: binning, range, strain window and the per-in
   CHECK(run(base + " --range nan,1 --json").status == 2);
   CHECK(run(base + " --strain-window 100,200 --json").status == 1);
   CHECK(run(base + " --binning median --json").status == 2);
+}
+
+TEST_CASE("gouge-stats bvalue and gr --from-energy: magnitudes from released energies") {
+  // An events.csv whose energies follow a Gutenberg-Richter law with b = 1 (E = 10^{1.5 M}).
+  gs::Rng rng(23);
+  std::ostringstream ev, mag;
+  ev << "start_time,released_energy\n";
+  mag << "magnitude\n";
+  for (int i = 0; i < 3000; ++i) {
+    const double m = 1.0 + gs::exponential(rng, std::log(10.0));
+    char line[64];
+    std::snprintf(line, sizeof line, "%d,%.17g\n", i, std::pow(10.0, 1.5 * m));
+    ev << line;
+    const double back = gs::magnitude_from_energy(std::pow(10.0, 1.5 * m), 0.0);
+    std::snprintf(line, sizeof line, "%.17g\n", back);
+    mag << line;
+  }
+  const std::string events = write_temp("ev_energy.csv", ev.str());
+  const std::string magnitudes = write_temp("mag_energy.csv", mag.str());
+  const json e = run_json("bvalue " + events + " --from-energy --mc 1 --dm 0");
+  CHECK(e.at("column") == "released_energy");
+  CHECK(e.at("from_energy").get<bool>());
+  CHECK(e.at("energy_constant").get<double>() == 0.0);
+  CHECK(e.at("n").get<int>() == 3000);
+  CHECK(e.at("b").get<double>() == Approx(1.0).margin(4.0 * e.at("std").get<double>()));
+  // Exactly the b of the converted magnitudes.
+  const json m = run_json("bvalue " + magnitudes + " --mc 1 --dm 0");
+  CHECK(m.at("b").get<double>() == Approx(e.at("b").get<double>()).epsilon(1e-12));
+  CHECK_FALSE(m.at("from_energy").get<bool>());
+  // The constant shifts magnitudes and Mc together: the same b.
+  const json shifted = run_json("bvalue " + events + " --from-energy --energy-constant -3.2 --mc -2.2 --dm 0");
+  CHECK(shifted.at("b").get<double>() == Approx(e.at("b").get<double>()).epsilon(1e-9));
+  const json g = run_json("gr " + events + " --from-energy --mc 1.1 --dm 0.1");  // bin 1.0 is half full
+  CHECK(g.at("n").get<int>() > 2000);
+  CHECK(g.at("b").get<double>() == Approx(1.0).margin(0.1));
+  // A non-positive energy is refused with its line; --column chooses another column.
+  Result r = run("bvalue " + write_temp("ev_zero.csv", "start_time,released_energy\n1,10\n2,0\n") + " --from-energy --json");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Catch::Contains("ev_zero.csv:3"));
+  r = run("bvalue " + events + " --from-energy --column start_time --mc 1 --json");
+  CHECK(r.status == 1);  // start_time has a zero: not an energy
 }

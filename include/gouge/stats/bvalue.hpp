@@ -116,6 +116,15 @@ struct GutenbergRichter {
 /// change a b-value). E must be > 0.
 [[nodiscard]] double magnitude_from_energy(double energy) noexcept;
 
+/// M = (2/3) log10(E) + constant: the Gutenberg-Richter energy relation log10 E = 1.5 M + k read
+/// backwards, constant = −2k/3 (k = 4.8 for E in joules and earthquakes: constant = −3.2). The
+/// constant shifts every magnitude (and Mc) alike and does not change b. E must be > 0.
+[[nodiscard]] double magnitude_from_energy(double energy, double constant) noexcept;
+
+/// magnitude_from_energy of every value; throws std::invalid_argument naming the (1-based) index
+/// of the first energy that is not positive and finite.
+[[nodiscard]] std::vector<double> magnitudes_from_energies(std::span<const double> energies, double constant = 0.0);
+
 /// Exponent c of the energy pdf P(E) ∝ E^−c implied by a b-value: c = 1 + 2b/3
 /// (the cumulative distribution N(≥E) ∝ E^{−2b/3}).
 [[nodiscard]] double energy_pdf_exponent(double b) noexcept;
