@@ -312,7 +312,9 @@ void setup_aftershocks(CLI::App& sub) {
     try {
       const OmoriFit f = fit_omori(st.elapsed, st.windows);
       result["mle"] = {{"K", f.K}, {"c", f.c}, {"p", f.p}, {"K_std", fixed(f.K_std)}, {"c_std", fixed(f.c_std)},
-                       {"p_std", fixed(f.p_std)}, {"loglikelihood", f.loglikelihood}, {"aic", f.aic}, {"n", f.n}};
+                       {"p_std", fixed(f.p_std)}, {"loglikelihood", f.loglikelihood}, {"aic", f.aic}, {"n", f.n},
+                       {"converged", f.converged}};
+      for (const auto& w : f.warnings) warnings.push_back(fmt::format("{}: {}", o->file, w));
     } catch (const std::invalid_argument& e) {
       result["mle"] = nullptr;
       warnings.push_back(fmt::format("{}: Omori MLE: {}", o->file, e.what()));

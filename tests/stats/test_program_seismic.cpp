@@ -107,6 +107,8 @@ TEST_CASE("gouge-stats aftershocks and conditional on gouge-shear style files") 
   CHECK(a.at("p").get<double>() == Approx(1.2).margin(0.2));
   CHECK(a.at("mle").at("p").get<double>() == Approx(1.2).margin(4.0 * a.at("mle").at("p_std").get<double>()));
   for (const char* key : {"d", "histogram", "bath", "productivity"}) CHECK(a.contains(key));
+  CHECK(a.at("mle").at("converged").get<bool>());  // a true Omori sequence: inside the bounds
+  CHECK(a.at("warnings").empty());
 
   // A run sheared at 1e-3 per unit time, friction ratio rising towards each event.
   std::ostringstream ts;
