@@ -141,6 +141,14 @@ EtasFit fit_etas(const EtasData& data, const EtasOptions& options) {
   const Prepared pr = prepare(data);
   const std::size_t n = pr.offset.size() - 1;
   if (n < 5) throw std::invalid_argument(fmt::format("ETAS fit: needs at least 5 events in the window, got {}", n));
+  // With μ = 0 a target event without an earlier event has λ = 0: the likelihood is −∞ everywhere,
+  // so say so at once instead of letting every optimiser start fail.
+  if (!options.fit_mu)
+    for (std::size_t i = 0; i < n; ++i)
+      if (pr.offset[i + 1] == pr.offset[i])
+        throw std::invalid_argument(fmt::format(
+            "ETAS fit: the likelihood has no finite maximum (with mu fixed at 0 every event in the window needs an "
+            "earlier event, and target event {} has none: start the window after the first event)", i + 1));
   Kernel k;
   std::vector<double> w;
   std::size_t evaluations = 0;

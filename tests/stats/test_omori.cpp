@@ -223,3 +223,26 @@ TEST_CASE("stacked sequences: the paper's n(t) fit and the stacked MLE recover a
   CHECK(w.d == Approx(K).epsilon(0.3));
   CHECK(w.t.size() == w.n.size());
 }
+
+TEST_CASE("ETAS: a fit that ends at a parameter bound is not converged and names the parameter") {
+  // A pure Omori sequence of one mainshock (M = Mz = 1) whose aftershocks (M = 0.9) trigger
+  // nothing: the likelihood keeps rising as their weight e^{α(0.9 − 1)} vanishes, so α runs to
+  // its bound +20.
+  gs::Rng rng(31);
+  const std::vector<double> after = gs::sample_omori(rng, 20.0, 0.01, 1.1, 0.0, 100.0);
+  std::vector<double> t{0.0}, m{1.0};
+  for (const double x : after) t.push_back(x), m.push_back(0.9);
+  REQUIRE(after.size() > 100);
+  const gs::EtasFit f = gs::fit_etas({t, m, 1e-4, t.back(), 1.0}, {.fit_mu = false});
+  CHECK(f.params.alpha > 19.99);
+  CHECK_FALSE(f.converged);
+  bool named = false;
+  for (const auto& w : f.warnings) named = named || w.find("alpha = 20 at its bound 20") != std::string::npos;
+  CHECK(named);
+  // The Omori fit of the same events is fine (its own model).
+  const gs::OmoriFit o = gs::fit_omori(after, 1e-4, after.back());
+  CHECK(o.converged);
+  CHECK(o.warnings.empty());
+  // With mu = 0, a target event without an earlier event is refused at once.
+  CHECK_THROWS_WITH(gs::fit_etas({t, m, 0.0, t.back(), 1.0}, {.fit_mu = false}), Catch::Contains("target event 1"));
+}
