@@ -80,12 +80,15 @@ json fixed(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 struct MagnitudeOptions {
   std::string file, column, mc = "maxc";
   double dm = 0.1, dmc = 0.0, correction = 0.0;
+  bool from_energy = false;
+  double energy_constant = 0.0;
+  mutable std::string used_column;  // the column read (for the JSON)
   std::string method = "classic";
 };
 
 void add_magnitude_options(CLI::App& sub, MagnitudeOptions& o) {
   sub.add_option("file", o.file, "Magnitudes: one a line, or CSV (see --column)")->required();
-  sub.add_option("--column", o.column, "CSV column of the magnitudes (default: 'magnitude', else the first numeric column)");
+  sub.add_option("--column", o.column, "CSV column of the magnitudes (default: 'magnitude', else the only numeric column)");
   sub.add_option("--mc", o.mc,
                  "Completeness magnitude: a number, 'maxc' (maximum curvature) or 'stability' (both on the dm grid, 0.1 if dm = 0)")
       ->capture_default_str()
@@ -93,15 +96,37 @@ void add_magnitude_options(CLI::App& sub, MagnitudeOptions& o) {
         return s == "maxc" || s == "stability" || parse_number(s) ? std::string{}
                                                                   : "expected a number, maxc or stability";
       });
-  sub.add_option("--mc-correction", o.correction, "Added to Mc by maximum curvature (0.2 is usual)")->capture_default_str();
-  sub.add_option("--dm", o.dm, "Magnitude bin width; 0 for continuous magnitudes")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub.add_option("--mc-correction", o.correction, "Added to Mc by maximum curvature (0.2 is usual)")
+      ->capture_default_str()
+      ->check(finite_number());
+  sub.add_option("--dm", o.dm, "Magnitude bin width; 0 for continuous magnitudes (at most 10^6 bins over the range)")
+      ->capture_default_str()
+      ->check(finite_non_negative());
+  sub.add_flag("--from-energy", o.from_energy,
+               "The column holds energies: M = (2/3) log10(E) + --energy-constant (default column: released_energy)");
+  sub.add_option("--energy-constant", o.energy_constant,
+                 "Constant of M = (2/3) log10(E) + C (0; -3.2 is Gutenberg-Richter's for E in joules)")
+      ->capture_default_str()
+      ->check(finite_number());
 }
 
 std::vector<double> read_magnitudes(const MagnitudeOptions& o) {
-  if (!o.column.empty()) return read_column(o.file, o.column);
   const Table t = read_table(o.file);
-  if (std::ranges::find(t.names, "magnitude") != t.names.end()) return t.column("magnitude");
-  return read_column(o.file);
+  const auto has = [&](const char* name) { return std::ranges::find(t.names, name) != t.names.end(); };
+  if (o.from_energy) {
+    o.used_column = !o.column.empty() || !has("released_energy") ? choose_column(t, o.column) : "released_energy";
+    require_positive(t, o.used_column, "energies (--from-energy)");
+    return magnitudes_from_energies(t.column(o.used_column), o.energy_constant);
+  }
+  o.used_column = o.column.empty() && has("magnitude") ? "magnitude" : choose_column(t, o.column);
+  return t.column(o.used_column);
+}
+
+/// The keys every bvalue/gr result carries about its input.
+void add_input_keys(json& j, const MagnitudeOptions& o) {
+  j["column"] = o.used_column;
+  j["from_energy"] = o.from_energy;
+  if (o.from_energy) j["energy_constant"] = o.energy_constant;
 }
 
 double resolve_mc(const MagnitudeOptions& o, std::span<const double> m) {
@@ -116,7 +141,7 @@ void setup_bvalue(CLI::App& sub) {
   auto o = std::make_shared<MagnitudeOptions>();
   add_magnitude_options(sub, *o);
   sub.add_option("--dmc", o->dmc, "Minimum magnitude difference for the positive methods (default: dm)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   sub.add_option("--method", o->method, "Estimator")
       ->capture_default_str()
       ->check(CLI::IsMember({"classic", "utsu", "positive", "more-positive"}));
@@ -126,9 +151,11 @@ void setup_bvalue(CLI::App& sub) {
     const double mc = resolve_mc(*o, m);
     const BMethod method = parse_bmethod(o->method);
     const BValue r = about(o->file, [&] { return b_value(m, {.mc = mc, .dm = o->dm, .dmc = o->dmc, .method = method}); });
-    out->print({{"b", r.b}, {"std", r.std}, {"aki_std", r.aki_std}, {"beta", r.beta}, {"a", r.a}, {"n", r.n},
-                {"n_used", r.n_used}, {"mc", r.mc}, {"dm", o->dm}, {"dmc", o->dmc > 0 ? o->dmc : o->dm},
-                {"method", o->method}, {"energy_pdf_exponent", energy_pdf_exponent(r.b)}});
+    json j{{"b", r.b}, {"std", r.std}, {"aki_std", r.aki_std}, {"beta", r.beta}, {"a", r.a}, {"n", r.n},
+           {"n_used", r.n_used}, {"mc", r.mc}, {"dm", o->dm}, {"dmc", o->dmc > 0 ? o->dmc : o->dm},
+           {"method", o->method}, {"energy_pdf_exponent", energy_pdf_exponent(r.b)}};
+    add_input_keys(j, *o);
+    out->print(j);
   });
 }
 
@@ -144,9 +171,11 @@ void setup_gr(CLI::App& sub) {
     json bins = json::array();
     for (std::size_t i = 0; i < g.magnitudes.size(); ++i)
       bins.push_back({{"m", g.magnitudes[i]}, {"count", g.counts[i]}, {"cumulative", g.cumulative[i]}});
-    out->print({{"a", g.a}, {"b", g.b}, {"std", g.b_std}, {"a_lsq", g.a_lsq}, {"b_lsq", g.b_lsq}, {"mc", mc},
-                {"dm", o->dm}, {"n", g.cumulative.front()}, {"energy_pdf_exponent", energy_pdf_exponent(g.b)},
-                {"bins", bins}});
+    json j{{"a", g.a}, {"b", g.b}, {"std", g.b_std}, {"a_lsq", g.a_lsq}, {"b_lsq", g.b_lsq}, {"mc", mc},
+           {"dm", o->dm}, {"n", g.cumulative.front()}, {"energy_pdf_exponent", energy_pdf_exponent(g.b)},
+           {"bins", bins}};
+    add_input_keys(j, *o);
+    out->print(j);
   });
 }
 
@@ -163,9 +192,27 @@ void add_sequence_options(CLI::App& sub, SequenceOptions& o) {
   sub.add_option("file", o.file, "Catalogue CSV: a time column (time since the mainshock) and magnitudes")->required();
   sub.add_option("--column", o.time_col, "Time column")->capture_default_str();
   sub.add_option("--mag-column", o.mag_col, "Magnitude column")->capture_default_str();
-  sub.add_option("--mag-threshold", o.threshold, "Keep events with magnitude >= M");
-  sub.add_option("--start", o.start, "Start S of the target window (default 0)");
-  sub.add_option("--end", o.end, "End T of the target window (default: the last event time)");
+  sub.add_option("--mag-threshold", o.threshold, "Keep events with magnitude >= M")->check(finite_number());
+  sub.add_option("--start", o.start, "Start S of the target window (default 0)")->check(finite_number());
+  sub.add_option("--end", o.end, "End T of the target window (default: the last event time)")->check(finite_number());
+}
+
+/// Longest target window accepted, as a multiple of the span of the events inside it.
+constexpr double max_window_factor = 1e4;
+
+/// Refuses a target window [S, T] with S ≥ T, or one that is unreasonably long for its events:
+/// T − S more than max_window_factor times t_last − S (t_last the last event in the window).
+void check_window(const std::string& file, double S, double T, const std::vector<double>& times) {
+  if (!(S < T))
+    throw InputError(fmt::format("{}: the window start {} is not before its end {} (start > end: give --start < --end)",
+                                 file, S, T));
+  double last = S;
+  for (double t : times)
+    if (t >= S && t <= T) last = t;
+  if (last > S && (T - S) > max_window_factor * (last - S))
+    throw InputError(fmt::format("{}: --end {} is unreasonable: the window [{}, {}] is more than {:g} times longer than "
+                                 "the span of its events (the last at {})",
+                                 file, T, S, T, max_window_factor, last));
 }
 
 void setup_omori(CLI::App& sub) {
@@ -176,37 +223,46 @@ void setup_omori(CLI::App& sub) {
     const Catalogue c = read_catalogue(o->file, o->time_col, o->mag_col, o->threshold, false);
     if (c.times.empty()) throw InputError(fmt::format("{}: no events (after the magnitude threshold)", o->file));
     const double S = o->start.value_or(0.0), T = o->end.value_or(c.times.back());
+    if (S < 0.0) throw InputError(fmt::format("omori: --start {} must be >= 0 (time since the mainshock)", S));
+    check_window(o->file, S, T, c.times);
     // Aftershocks only: events at t <= 0 (the mainshock, foreshocks) are not in the target set.
     std::vector<double> t;
     for (double x : c.times)
       if (x > 0.0 && x >= S && x <= T) t.push_back(x);
     const OmoriFit f = about(o->file, [&] { return fit_omori(t, S, T); });
+    Warnings warnings;
+    for (const auto& w : f.warnings) warnings.add(fmt::format("{}: {}", o->file, w));
     const KsTest ks = omori_residual_test(t, S, T, f);
     out->print({{"K", f.K}, {"c", f.c}, {"p", f.p}, {"K_std", fixed(f.K_std)}, {"c_std", fixed(f.c_std)},
                 {"p_std", fixed(f.p_std)}, {"loglikelihood", f.loglikelihood}, {"aic", f.aic}, {"n", f.n},
                 {"start", S}, {"end", T}, {"ks_distance", ks.statistic}, {"ks_p_value", ks.p_value},
-                {"converged", f.converged}});
+                {"converged", f.converged}, {"warnings", warnings.json()}});
   });
 }
 
 void setup_etas(CLI::App& sub) {
   auto o = std::make_shared<SequenceOptions>();
   add_sequence_options(sub, *o);
-  sub.add_option("--mz", o->mz, "Reference magnitude Mz (default: the threshold, else the smallest magnitude)");
+  sub.add_option("--mz", o->mz, "Reference magnitude Mz (default: the threshold, else the smallest magnitude)")
+      ->check(finite_number());
   sub.add_flag("--no-background", o->no_background, "Fix the background rate mu at 0");
   auto out = add_output_options(sub);
   sub.callback([o, out] {
     const Catalogue c = read_catalogue(o->file, o->time_col, o->mag_col, o->threshold, true);
     if (c.times.empty()) throw InputError(fmt::format("{}: no events (after the magnitude threshold)", o->file));
     const double S = o->start.value_or(0.0), T = o->end.value_or(c.times.back());
+    check_window(o->file, S, T, c.times);
     const double mz = std::isfinite(o->mz) ? o->mz : o->threshold.value_or(std::ranges::min(c.magnitudes));
     const EtasData data{c.times, c.magnitudes, S, T, mz};
     const EtasFit f = about(o->file, [&] { return fit_etas(data, {.fit_mu = !o->no_background}); });
+    Warnings warnings;
+    for (const auto& w : f.warnings) warnings.add(fmt::format("{}: {}", o->file, w));
     out->print({{"mu", f.params.mu}, {"K", f.params.K}, {"c", f.params.c}, {"alpha", f.params.alpha},
                 {"p", f.params.p}, {"mu_std", fixed(f.std.mu)}, {"K_std", fixed(f.std.K)}, {"c_std", fixed(f.std.c)},
                 {"alpha_std", fixed(f.std.alpha)}, {"p_std", fixed(f.std.p)}, {"loglikelihood", f.loglikelihood},
                 {"aic", f.aic}, {"n", f.n_target}, {"n_history", f.n_history}, {"mz", mz}, {"start", S},
-                {"end", T}, {"evaluations", f.evaluations}, {"converged", f.converged}});
+                {"end", T}, {"evaluations", f.evaluations}, {"converged", f.converged},
+                {"warnings", warnings.json()}});
   });
 }
 
@@ -222,11 +278,11 @@ void setup_aftershocks(CLI::App& sub) {
   sub.add_option("--time-column", o->time_col, "Event time column")->capture_default_str();
   sub.add_option("--energy-column", o->energy_col, "Released-energy column")->capture_default_str();
   sub.add_option("--ratio", o->ratio, "New mainshock when E > ratio * E(last mainshock)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--bins-per-decade", o->bins_per_decade, "Log bins of the waiting-time histogram")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(finite_positive());
+  sub.add_option("--bins-per-decade", o->bins_per_decade, "Log bins of the waiting-time histogram (0.01 to 1000)")
+      ->capture_default_str()->check(finite_in(0.01, 1000.0));
   sub.add_option("--start", o->start, "Ignore aftershocks earlier than this after their mainshock (MLE window start)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   auto out = add_output_options(sub);
   sub.callback([o, out] {
     const Table t = read_table(o->file);
@@ -256,7 +312,9 @@ void setup_aftershocks(CLI::App& sub) {
     try {
       const OmoriFit f = fit_omori(st.elapsed, st.windows);
       result["mle"] = {{"K", f.K}, {"c", f.c}, {"p", f.p}, {"K_std", fixed(f.K_std)}, {"c_std", fixed(f.c_std)},
-                       {"p_std", fixed(f.p_std)}, {"loglikelihood", f.loglikelihood}, {"aic", f.aic}, {"n", f.n}};
+                       {"p_std", fixed(f.p_std)}, {"loglikelihood", f.loglikelihood}, {"aic", f.aic}, {"n", f.n},
+                       {"converged", f.converged}};
+      for (const auto& w : f.warnings) warnings.push_back(fmt::format("{}: {}", o->file, w));
     } catch (const std::invalid_argument& e) {
       result["mle"] = nullptr;
       warnings.push_back(fmt::format("{}: Omori MLE: {}", o->file, e.what()));
@@ -269,43 +327,84 @@ void setup_aftershocks(CLI::App& sub) {
 
 void setup_conditional(CLI::App& sub) {
   struct Options {
-    std::string series, events, variable = "stiffness", start_col = "start_time";
+    std::string series, events, variable = "stiffness", start_col = "start_time", binning = "linear", intervals;
     double dgamma = 0.0016;
     std::size_t bins = 20;
+    std::vector<double> range, strain_window;
   };
   auto o = std::make_shared<Options>();
   sub.add_option("timeseries", o->series, "timeseries.csv of gouge-shear (time, strain, shear_force, normal_force)")
       ->required();
   sub.add_option("events", o->events, "events.csv of gouge-shear (start_time)")->required();
   sub.add_option("--dgamma", o->dgamma, "Strain per interval; dt = dgamma / shear rate")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(finite_positive());
   sub.add_option("--variable", o->variable, "Conditioning variable")
       ->capture_default_str()->check(CLI::IsMember({"stiffness", "friction"}));
-  sub.add_option("--bins", o->bins, "Equal-width bins of the variable")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--bins", o->bins, "Bins of the variable (1 to 10^6)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, max_bins));
+  sub.add_option("--binning", o->binning, "Bin layout: equal width, equal width in log10 x (x > 0), or quantiles")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"linear", "log", "quantile"}));
+  sub.add_option("--range", o->range, "Bin only x in [LO, HI] (default: the smallest to the largest x)")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(finite_number());
+  sub.add_option("--strain-window", o->strain_window, "Use only the time-series rows with strain in [LO, HI]")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(finite_number());
+  sub.add_option("--intervals", o->intervals, "Write the per-interval table (CSV) to this file");
   auto out = add_output_options(sub);
   sub.callback([o, out] {
     const Table ts = read_table(o->series);
     const Table ev = read_table(o->events);
-    const std::vector<double>& time = ts.column("time");
-    for (std::size_t i = 1; i < time.size(); ++i)
-      if (!(time[i] > time[i - 1]))
+    const std::vector<double>& time_all = ts.column("time");
+    for (std::size_t i = 1; i < time_all.size(); ++i)
+      if (!(time_all[i] > time_all[i - 1]))
         throw InputError(fmt::format("{}:{}: column 'time' must increase, got {} after {}", ts.source, ts.lines[i],
-                                     time[i], time[i - 1]));
+                                     time_all[i], time_all[i - 1]));
+    if (o->range.size() == 2 && !(o->range[0] < o->range[1]))
+      throw InputError(fmt::format("--range {},{}: LO must be below HI", o->range[0], o->range[1]));
+    if (o->strain_window.size() == 2 && !(o->strain_window[0] < o->strain_window[1]))
+      throw InputError(fmt::format("--strain-window {},{}: LO must be below HI", o->strain_window[0], o->strain_window[1]));
     const bool has_stress = std::ranges::find(ts.names, "shear_stress") != ts.names.end();
     const auto variable = o->variable == "friction" ? ConditionVariable::friction : ConditionVariable::stiffness;
     const std::string shear_col = variable == ConditionVariable::stiffness && has_stress ? "shear_stress" : "shear_force";
-    const RunSeries run{time, ts.column("strain"), ts.column(shear_col), ts.column("normal_force"),
-                        ev.column(o->start_col)};
+    // The rows in the strain window (all rows by default).
+    const std::vector<double>& strain_all = ts.column("strain");
+    const std::vector<double>& shear_all = ts.column(shear_col);
+    const std::vector<double>& normal_all = ts.column("normal_force");
+    std::vector<double> time, strain, shear, normal;
+    for (std::size_t i = 0; i < time_all.size(); ++i) {
+      if (o->strain_window.size() == 2 && (strain_all[i] < o->strain_window[0] || strain_all[i] > o->strain_window[1]))
+        continue;
+      time.push_back(time_all[i]);
+      strain.push_back(strain_all[i]);
+      shear.push_back(shear_all[i]);
+      normal.push_back(normal_all[i]);
+    }
+    if (time.size() < 2)
+      throw InputError(fmt::format("{}: {} rows in --strain-window [{}, {}]; need at least 2", ts.source, time.size(),
+                                   o->strain_window[0], o->strain_window[1]));
+    const RunSeries run{time, strain, shear, normal, ev.column(o->start_col)};
     const IntervalSeries s = about(o->series, [&] { return interval_series(run, o->dgamma, variable); });
-    const Conditional c = about(o->events, [&] { return conditional_probabilities(s.x, s.starts, o->bins); });
+    ConditionalOptions copt;
+    copt.bins = o->bins;
+    copt.binning = parse_binning(o->binning);
+    if (o->range.size() == 2) copt.lo = o->range[0], copt.hi = o->range[1];
+    const Conditional c = about(o->events, [&] { return conditional_probabilities(s.x, s.starts, copt); });
     const auto arr = [](const std::vector<double>& v) {
       json a = json::array();
       for (double x : v) a.push_back(fixed(x));
       return a;
     };
     json result{{"variable", o->variable}, {"shear_column", shear_col}, {"dgamma", o->dgamma}, {"dt", s.dt},
-                {"n_intervals", c.n_pairs}, {"n_avalanches", c.n_avalanche}, {"p_a", c.p_a}, {"q", fixed(c.q)},
-                {"r", fixed(c.r)}, {"q_bins", c.q_bins}};
+                {"n_intervals", c.n_pairs}, {"n_outside", c.n_outside}, {"n_avalanches", c.n_avalanche},
+                {"p_a", c.p_a}, {"q", fixed(c.q)}, {"r", fixed(c.r)}, {"q_bins", c.q_bins}, {"binning", o->binning},
+                {"range", {c.edges.front(), c.edges.back()}}, {"n_bins", c.count_x.size()},
+                {"t0", s.t0}, {"n_rows", time.size()}};
+    result["strain_window"] = o->strain_window.size() == 2 ? json(o->strain_window) : json(nullptr);
     result["bins"] = {{"edges", c.edges}, {"centres", c.centres}, {"count_x", c.count_x}, {"count_xa", c.count_xa},
                       {"p_x", arr(c.p_x)}, {"p_x_given_a", arr(c.p_x_given_a)},
                       {"p_a_given_x_bayes", arr(c.p_a_given_x_bayes)}, {"p_a_given_x_direct", arr(c.p_a_given_x_direct)}};
@@ -315,6 +414,25 @@ void setup_conditional(CLI::App& sub) {
                           {"p_value", nf.p_value}, {"n", nf.n}};
     } else {
       result["normal"] = nullptr;
+    }
+    if (!o->intervals.empty()) {
+      // One row per interval k: its time span, x_k, whether an avalanche starts in it, and the pair
+      // (x_{k-1}, A_k) it contributes: the bin of x_{k-1} (empty when out of range, or for k = 0).
+      write_file_atomically(o->intervals, "--intervals", [&](std::ostream& f) {
+        f << "interval,start_time,end_time,x,avalanche_starts,x_previous,bin\n";
+        for (std::size_t k = 0; k < s.x.size(); ++k) {
+          const double t0 = s.t0 + static_cast<double>(k) * s.dt;
+          f << fmt::format("{},{},{},{},{},", k, t0, t0 + s.dt, s.x[k], static_cast<int>(s.starts[k]));
+          if (k > 0) {
+            f << fmt::format("{},", s.x[k - 1]);
+            if (c.pair_bin[k - 1] >= 0) f << c.pair_bin[k - 1];
+          } else {
+            f << ',';
+          }
+          f << '\n';
+        }
+      });
+      result["intervals_file"] = o->intervals;
     }
     out->print(result);
   });
