@@ -6,6 +6,11 @@
 cmake_minimum_required(VERSION 3.22)
 project(custom_contact_law CXX)
 
+# An experiment runs ~30 times slower unoptimized: Release unless a build type is given.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
 if(NOT TARGET gouge::experiment)
   find_package(gouge CONFIG REQUIRED)
 endif()
