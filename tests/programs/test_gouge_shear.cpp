@@ -373,3 +373,15 @@ TEST_CASE("gouge-shear: a run stopped before its first checkpoint resumes from t
   CHECK(slurp(cut / "events.csv") == slurp(ref / "events.csv"));
   CHECK_FALSE(fs::exists(cut / "summary.json.tmp.123.0"));  // stale temporaries are removed
 }
+
+TEST_CASE("gouge-shear: the snapshot index comes back from the checkpoint") {
+  const fs::path ref = work / "pvd_ref", cut = work / "pvd_cut";
+  fs::remove_all(ref);
+  fs::remove_all(cut);
+  const std::string args = small + " --set output.snapshot_every=1000 --set output.checkpoint_every=2000";
+  REQUIRE(run(args + " --steps 4000 --out " + ref.string()).status == 0);
+  REQUIRE(run(args + " --steps 2000 --out " + cut.string()).status == 0);
+  fs::remove(cut / "snapshots.pvd");  // lost: the checkpoint still knows its entries
+  REQUIRE(run("--resume " + cut.string() + " --steps 4000").status == 0);
+  CHECK(slurp(cut / "snapshots.pvd") == slurp(ref / "snapshots.pvd"));
+}

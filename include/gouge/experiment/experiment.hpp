@@ -80,7 +80,7 @@ template <LawSpec Spec>
 namespace detail {
 
 inline constexpr std::string_view checkpoint_kind = "gouge experiment checkpoint";
-inline constexpr std::uint32_t checkpoint_version = 2;
+inline constexpr std::uint32_t checkpoint_version = 3;
 
 /// A pre-event snapshot kept on disk (one of the largest events so far).
 struct KeptEvent {
@@ -103,11 +103,12 @@ struct DriverState {
   bool have_previous = false;          ///< `previous` holds the frame of the last row
   Frame previous;                      ///< state at the last row (detecting phase)
   Frame candidate;                     ///< state just before the event in progress
+  std::vector<io::PvdEntry> snapshots; ///< the entries of snapshots.pvd at the checkpoint
 
   template <class Archive>
   void serialize(Archive& ar) {
     ar(detecting, k0, detector, timeseries, events, n_events, n_samples, coordination_sum, wall_seconds, kept,
-       have_previous, previous, candidate);
+       have_previous, previous, candidate, snapshots);
   }
 };
 
@@ -200,10 +201,8 @@ class Driver {
     }
     ts_.emplace(io::CsvWriter::resume(paths_.timeseries, csv_columns(timeseries_columns), state_.timeseries));
     ev_.emplace(io::CsvWriter::resume(paths_.events, csv_columns(event_columns), state_.events));
-    if (std::filesystem::exists(paths_.pvd)) {
-      snapshots_ = io::PvdIndex::load(paths_.pvd);
-      snapshots_.drop_after(sim_.time());
-    }
+    // the scheduled snapshots as they stood at the checkpoint (the file may be lost or ahead)
+    if (!state_.snapshots.empty()) snapshots_ = io::PvdIndex::restore(paths_.pvd, state_.snapshots);
     write_event_index();
     io::write_file_atomic(paths_.config, to_toml(cfg_));  // the run length may have changed
     return true;
@@ -335,6 +334,7 @@ class Driver {
   void checkpoint_to(const std::filesystem::path& path, double seconds, std::uint64_t first, bool completed) {
     state_.timeseries = ts_->position();
     state_.events = ev_->position();
+    state_.snapshots = snapshots_.entries();
     ts_->sync();
     ev_->sync();
     DriverState saved = state_;
