@@ -1,6 +1,7 @@
 #include <gouge/neighbor/verlet_list.hpp>
 
 #include <cmath>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -115,6 +116,65 @@ bool VerletList::needs_rebuild(const NeighborInput& in) const noexcept {
     if (d > limit) return true;
   }
   return false;
+}
+
+}  // namespace gouge
+
+namespace gouge {
+
+void VerletList::validate(std::size_t n) const {
+  const auto fail = [](const std::string& what) { throw std::runtime_error("checkpoint: " + what); };
+  const std::size_t refs = builds_ == 0 ? 0 : n;
+  const std::pair<const char*, const std::vector<double>*> arrays[] = {
+      {"neighbor.x_ref", &x_ref_}, {"neighbor.y_ref", &y_ref_}, {"neighbor.theta_ref", &theta_ref_}};
+  for (const auto& [name, v] : arrays) {
+    if (v->size() != refs)
+      fail(std::string(name) + " has " + std::to_string(v->size()) + " values, expected " + std::to_string(refs) +
+           (builds_ == 0 ? " (no build yet)" : " (one per particle)"));
+    for (std::size_t k = 0; k < v->size(); ++k)
+      if (!std::isfinite((*v)[k])) fail(std::string(name) + "[" + std::to_string(k) + "] is not finite");
+  }
+  if (builds_ == 0 && !pairs_.empty()) fail("neighbor.pairs: " + std::to_string(pairs_.size()) + " pairs but no build");
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const NeighborPair& q = pairs_[p];
+    const std::string which = "neighbor.pairs[" + std::to_string(p) + "] = (" + std::to_string(q.i) + ", " +
+                              std::to_string(q.j) + ")";
+    if (q.j >= n || q.i >= n) fail(which + " refers to a particle beyond the " + std::to_string(n) + " particles");
+    if (!(q.i < q.j)) fail(which + " does not have i < j");
+    if (p > 0 && !(pairs_[p - 1] < q)) fail(which + " is not after the pair before it in (i, j) order");
+  }
+}
+
+void VerletList::validate(const NeighborInput& in) const {
+  const std::size_t n = in.x.size();
+  validate(n);
+  if (builds_ == 0) return;
+  if (in.radius.size() != n || in.group.size() != n)
+    throw std::invalid_argument("VerletList::validate: radius and group must have one value per particle");
+  double r_max = 0.0, y_lo = 0.0, y_hi = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    r_max = std::max(r_max, in.radius[k]);
+    y_lo = k == 0 ? y_ref_[k] : std::min(y_lo, y_ref_[k]);
+    y_hi = k == 0 ? y_ref_[k] : std::max(y_hi, y_ref_[k]);
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (!(std::abs(x_ref_[k]) <= 1e12 * width_))
+      throw std::runtime_error("checkpoint: neighbor.x_ref[" + std::to_string(k) + "] = " + std::to_string(x_ref_[k]) +
+                               " m is more than 10^12 periods from the origin");
+  const double range = 2.0 * r_max + skin_;
+  // the grid of a rebuild has one row per range: bound it before building (memory, integer casts)
+  if (!((y_hi - y_lo) / range < 1e6))
+    throw std::runtime_error("checkpoint: neighbor.y_ref spans " + std::to_string(y_hi - y_lo) + " m, more than 10^6 "
+                             "interaction ranges of " + std::to_string(range) + " m");
+  VerletList check(width_, skin_);
+  check.build({x_ref_, y_ref_, theta_ref_, in.radius, in.group});
+  if (check.pairs_ != pairs_) {
+    std::size_t p = 0;
+    while (p < pairs_.size() && p < check.pairs_.size() && pairs_[p] == check.pairs_[p]) ++p;
+    throw std::runtime_error("checkpoint: neighbor.pairs (" + std::to_string(pairs_.size()) +
+                             " pairs) differs from the list its reference configuration gives (" +
+                             std::to_string(check.pairs_.size()) + " pairs), first at pair " + std::to_string(p));
+  }
 }
 
 }  // namespace gouge

@@ -11,6 +11,18 @@
 
 namespace gouge {
 
+namespace detail {
+/// True for an archive that restores (overwrites the values it visits): one with a `reading`
+/// tag set, or one without the tag that does not accept const values (sim/archive.hpp's MemoryReader).
+template <class Archive>
+inline constexpr bool restoring_archive = [] {
+  if constexpr (requires { Archive::reading; })
+    return static_cast<bool>(Archive::reading);
+  else
+    return !requires(Archive& ar, const std::vector<double>& v) { ar("x", v); };
+}();
+}  // namespace detail
+
 /// A candidate pair of particles, i < j.
 struct NeighborPair {
   std::uint32_t i;  ///< first particle (smaller index)
@@ -62,7 +74,9 @@ class VerletList {
   /// Period in x (m).
   [[nodiscard]] double width() const noexcept { return width_; }
 
-  /// Visits the state (reference configuration, pair list, build count) for checkpoints.
+  /// Visits the state (reference configuration, pair list, build count) for checkpoints. When
+  /// restoring, the state read is checked as validate() does (with the particle count read) and
+  /// std::runtime_error names what is wrong; the list is then left empty (rebuilt at the next step).
   template <class Archive>
   void serialize(Archive& ar) {
     ar("neighbor.x_ref", x_ref_);
@@ -70,7 +84,26 @@ class VerletList {
     ar("neighbor.theta_ref", theta_ref_);
     ar("neighbor.pairs", pairs_);
     ar("neighbor.builds", builds_);
+    if constexpr (detail::restoring_archive<Archive>) {
+      try {
+        validate(x_ref_.size());
+      } catch (...) {
+        forget();
+        throw;
+      }
+    }
   }
+
+  /// Checks a restored state for n particles: the reference arrays have n finite values each (none
+  /// before the first build), and every pair has i < j < n, pairs in strictly increasing (i, j)
+  /// order. Throws std::runtime_error naming the entry and what is wrong.
+  void validate(std::size_t n) const;
+
+  /// validate(in.x.size()), and the pairs are exactly those that build() makes from the reference
+  /// configuration (in's radii and groups; in's positions are not used), so that a restored list
+  /// is the one the run had. The reference x must lie within 10^12 periods of 0 and the reference y
+  /// span less than 10^6 interaction ranges (a rebuild's grid stays small).
+  void validate(const NeighborInput& in) const;
 
  private:
   double width_;
@@ -80,6 +113,15 @@ class VerletList {
   std::vector<NeighborPair> pairs_;
   // grid buffers, reused
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_;
+
+  /// Drops the reference and the pairs (needs_rebuild() is then true): after a refused restore.
+  void forget() noexcept {
+    builds_ = 0;
+    x_ref_.clear();
+    y_ref_.clear();
+    theta_ref_.clear();
+    pairs_.clear();
+  }
 };
 
 /// Carries per-pair data across a rebuild: for every pair of `now` that was also in `before`,

@@ -30,6 +30,7 @@
 #include <gouge/integrate/verlet.hpp>
 #include <gouge/neighbor/verlet_list.hpp>
 #include <gouge/sample/sample.hpp>
+#include <gouge/sim/archive.hpp>
 #include <gouge/sim/error.hpp>
 #include <gouge/sim/observables.hpp>
 #include <gouge/sim/parameters.hpp>
@@ -45,6 +46,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -327,12 +329,68 @@ class Simulation {
 
   /// Visits every piece of state (archive.hpp protocol). Restoring into a Simulation built from
   /// the same sample and parameters makes the continued run bit-identical to the uninterrupted one.
-  /// Throws std::runtime_error if the restored sizes do not fit this simulation.
+  /// A restored state is checked before use (sizes, indices, pair list, finite values, step count
+  /// against the wall positions), so that no input, however crafted, reads out of bounds: on any
+  /// problem it throws std::runtime_error naming the entry ("does not fit" for another sample)
+  /// and the simulation keeps the state it had before the call.
   template <class Archive>
   void serialize(Archive& ar) {
+    if constexpr (detail::restoring_archive<Archive>) {
+      MemoryWriter backup;
+      visit_state(backup);
+      try {
+        visit_state(ar);
+        validate_restored();
+      } catch (...) {
+        MemoryReader previous(backup.bytes());
+        visit_state(previous);
+        reset_pair_cache();
+        update_world();
+        throw;
+      }
+    } else {
+      visit_state(ar);
+    }
+    reset_pair_cache();
+    update_world();
+  }
+
+ private:
+  /// The largest step count a checkpoint may hold: 2^53, where step × Δt stops being exact.
+  static constexpr std::uint64_t max_checkpoint_steps = std::uint64_t{1} << 53;
+
+  /// Forwards the integrator's entries and checks, when restoring, that each is an array of
+  /// 3 n finite values (the integrators check nothing themselves).
+  template <class Archive>
+  struct IntegratorEntries {
+    Archive& ar;
+    std::size_t dofs;
+    template <class T>
+    void operator()(std::string_view name, T& value) {
+      ar(name, value);
+      if constexpr (detail::restoring_archive<Archive> && std::is_same_v<T, std::vector<double>>)
+        check_finite_array(name, value, dofs);
+    }
+  };
+
+  static void check_finite_array(std::string_view name, const std::vector<double>& v, std::size_t size) {
+    if (v.size() != size)
+      throw std::runtime_error(fmt::format("checkpoint: {} has {} values, expected {}", name, v.size(), size));
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (!std::isfinite(v[k])) throw std::runtime_error(fmt::format("checkpoint: {}[{}] is not finite", name, k));
+  }
+
+  template <class Archive>
+  void visit_state(Archive& ar) {
     ar("sim.particles", n_checked_);
+    if constexpr (detail::restoring_archive<Archive>) {
+      if (n_checked_ != n_)
+        throw std::runtime_error("checkpoint does not fit this simulation (" + std::to_string(n_checked_) +
+                                 " particles stored, " + std::to_string(n_) + " here)");
+    }
     ar("sim.step", step_);
-    integ_.serialize(ar);
+    IntegratorEntries<Archive> integ_entries{ar, 3 * n_};
+    integ_.serialize(integ_entries);
     list_.serialize(ar);
     ar("sim.records", records_);
     ar("sim.force", force_);
@@ -347,16 +405,67 @@ class Simulation {
     ar("sim.profile_sum", profile_sum_);
     ar("sim.profile_count", profile_count_);
     ar("sim.profile_samples", profile_samples_);
-    if (n_checked_ != n_ || integ_.size() != 3 * n_ || force_.size() != 3 * n_ || acc_.size() != 3 * n_ ||
-        records_.size() != list_.pairs().size() || wall_force_.size() != 4 ||
-        profile_sum_.size() != profile_count_.size() || profile_sum_.size() != bins_)
-      throw std::runtime_error("checkpoint does not fit this simulation (" + std::to_string(n_checked_) +
-                               " particles stored, " + std::to_string(n_) + " here)");
-    reset_pair_cache();
-    update_world();
   }
 
- private:
+  /// The structural checks of a restored state (see serialize()).
+  void validate_restored() const {
+    const auto fail = [](const std::string& what) { throw std::runtime_error("checkpoint: " + what); };
+    if (n_checked_ != n_ || integ_.size() != 3 * n_)
+      throw std::runtime_error("checkpoint does not fit this simulation (" + std::to_string(n_checked_) +
+                               " particles stored, " + std::to_string(n_) + " here)");
+    if (step_ > max_checkpoint_steps)
+      fail(fmt::format("sim.step = {} is above 2^53 = {} (step x dt would not be exact)", step_, max_checkpoint_steps));
+    const double t = time();
+    // positions: near the sample (x within 10^12 periods, y within a gap of the wall lines), so
+    // that the next rebuild's grid stays small; walls exactly where the step count puts them
+    const double margin = gap_ + 10.0 * mean_size_;
+    for (std::size_t k = 0; k < n_; ++k) {
+      const double x = integ_.position(k), y = integ_.position(n_ + k);
+      if (!(std::abs(x) <= 1e12 * width_))
+        fail(fmt::format("particle {} is at x = {:g} m, more than 10^12 periods from the origin", k, x));
+      if (!(y >= y_bottom_ - margin && y <= y_bottom_ + gap_ + margin))
+        fail(fmt::format("particle {} is at y = {:g} m, more than the gap {:g} m outside the walls at {:g} and {:g} m",
+                         k, y, gap_, y_bottom_, y_bottom_ + gap_));
+      if (kind_[k] != sample::Kind::bulk) {
+        const double v = kind_[k] == sample::Kind::top_wall ? walls_.top : walls_.bottom;
+        const double expected = wall_x0_[k] + v * t;
+        if (!(std::abs(x - expected) <= 1e-12 * (std::abs(expected) + width_)))  // the same sum when valid
+          fail(fmt::format("wall particle {} is at x = {:.17g} m but sim.step = {} puts it at {:.17g} m", k, x, step_,
+                           expected));
+      }
+    }
+    list_.validate(neighbor_input());
+    const auto pairs = list_.pairs();
+    for (std::size_t p = 0; p < pairs.size(); ++p)
+      if (group_[pairs[p].i] != 0 && group_[pairs[p].i] == group_[pairs[p].j])
+        fail(fmt::format("neighbor.pairs[{}] = ({}, {}) joins two particles of one wall layer", p, pairs[p].i,
+                         pairs[p].j));
+    if (records_.size() != pairs.size())
+      fail(fmt::format("sim.records has {} records for {} neighbor pairs", records_.size(), pairs.size()));
+    std::size_t active = 0;
+    for (std::size_t p = 0; p < records_.size(); ++p) {
+      const Record& r = records_[p];
+      const double values[] = {r.fn, r.ft, r.xi, r.delta, r.length, r.energy, r.px, r.py, r.nx, r.ny, r.sx, r.sy};
+      for (const double v : values)
+        if (!std::isfinite(v)) fail(fmt::format("sim.records[{}] holds a non-finite value", p));
+      if (r.active > 1 || r.sliding > 1) fail(fmt::format("sim.records[{}] has a flag other than 0 or 1", p));
+      active += r.active;
+    }
+    check_finite_array("sim.force", force_, 3 * n_);
+    check_finite_array("sim.acc", acc_, 3 * n_);
+    check_finite_array("sim.wall_force", wall_force_, 4);
+    if (!std::isfinite(stored_energy_)) fail("sim.stored_energy is not finite");
+    if (n_contacts_ != active)
+      fail(fmt::format("sim.contacts = {} but {} records are active", n_contacts_, active));
+    if (n_sliding_ > n_contacts_ || n_bulk_bulk_ > n_contacts_)
+      fail(fmt::format("sim.sliding = {} or sim.bulk_bulk = {} exceeds sim.contacts = {}", n_sliding_, n_bulk_bulk_,
+                       n_contacts_));
+    check_finite_array("sim.profile_sum", profile_sum_, bins_);
+    check_finite_array("sim.profile_count", profile_count_, bins_);
+    for (std::size_t b = 0; b < bins_; ++b)
+      if (profile_count_[b] < 0) fail(fmt::format("sim.profile_count[{}] is negative", b));
+  }
+
   /// Adds the time since the last lap to a phase total when timing is on.
   struct PhaseClock {
     using clock = std::chrono::steady_clock;
