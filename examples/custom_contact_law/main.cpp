@@ -17,9 +17,9 @@
 
 /// Normal part: f_n = min(0, −k_n δ − m_eff ν_n v_n) + c |S| (N/m; > 0 is attraction).
 struct CohesiveNormal {
-  double kn = 400.0;       ///< k_n (N/m per m of δ)
-  double nu_n = 0.0;       ///< ν_n (1/s)
-  double cohesion = 0.0;   ///< c (N/m per m of contact line)
+  double kn = 400.0;      ///< k_n (N/m per m of δ)
+  double nu_n = 0.0;      ///< ν_n (1/s)
+  double cohesion = 0.0;  ///< c (N/m per m of contact line)
 
   [[nodiscard]] double force(const gouge::ContactInput& in) const noexcept {
     const double repulsion = -kn * in.delta - in.m_eff * nu_n * in.vn;

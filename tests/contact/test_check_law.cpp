@@ -9,14 +9,14 @@
 #include <limits>
 #include <optional>
 
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 using gouge::ContactInput;
 using gouge::ContactResult;
 using gouge::DefaultLaw;
 using gouge::StiffnessBound;
 using gouge::testing::check_law;
 using gouge::testing::CheckLawReport;
-using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
 
 namespace {
 
@@ -45,7 +45,7 @@ struct Broken {
     if constexpr (D == Defect::negative_energy) r.energy = -1e-3 - r.energy;
     if constexpr (D == Defect::cone) r.ft += std::copysign(std::abs(r.fn), r.ft);
     if constexpr (D == Defect::frame) r.fn *= 1.0 + 0.1 * in.normal.x();  // depends on which body is i
-    if constexpr (D == Defect::couple) r.couple = 1e-3;                    // the same couple on i and on j
+    if constexpr (D == Defect::couple) r.couple = 1e-3;                   // the same couple on i and on j
     if constexpr (D == Defect::nan) {
       if (in.delta > 0.09) r.fn = std::numeric_limits<double>::quiet_NaN();
     }
@@ -141,8 +141,8 @@ TEST_CASE("each broken law is caught for its own reason", "[contact][check_law]"
   SECTION("a stated bound that is no bound") {
     const CheckLawReport rep = check_law(Broken<Defect::bad_bound>{});
     CHECK(rep.stiffness > 0);
-    CHECK(rep.first_failure == "stiffness: the stated bound (k = -1, nu = " + gouge::testing::detail::number(base.normal.nu_n) +
-                                   ") is not finite and >= 0");
+    CHECK(rep.first_failure == "stiffness: the stated bound (k = -1, nu = " +
+                                   gouge::testing::detail::number(base.normal.nu_n) + ") is not finite and >= 0");
   }
   SECTION("a force that depends on which body is i") {
     const CheckLawReport rep = check_law(Broken<Defect::frame>{});

@@ -56,34 +56,34 @@ namespace gouge::testing {
 /// What check_law() draws and checks. The scales should be those of the simulation the law is
 /// for; the defaults are gouge's (1 m particles of 10 kg, Δt = 5 ms).
 struct CheckLawOptions {
-  std::size_t cases = 2000;             ///< random contacts checked
-  std::uint64_t seed = 1;               ///< the set of contacts is a function of the seed only
-  std::optional<double> mu;             ///< Coulomb coefficient of (d); unset: (d) is skipped
-  std::optional<double> mu_wall;        ///< μ of contacts touching a wall particle; unset: mu
-  double size = 1.0;                    ///< particle size ℓ (m): |S| in [0.02, 2] ℓ, δ in [0, 0.1] ℓ
-  double speed = 0.1;                   ///< |v_n|, |v_t| up to this (m/s); |ω_i − ω_j| up to speed/ℓ
-  double mass = 5.0;                    ///< m_eff in [0.1, 2] × this (kg)
-  double dt = 0.005;                    ///< Δt in [0.1, 1] × this (s)
-  int history_steps = 20;               ///< each history comes from up to this many evaluations
-  double stiffness_tolerance = 1e-6;    ///< relative excess over the stated bound allowed in (e)
-  double roundoff = 1e-12;              ///< relative tolerance of (c) and (d)
+  std::size_t cases = 2000;           ///< random contacts checked
+  std::uint64_t seed = 1;             ///< the set of contacts is a function of the seed only
+  std::optional<double> mu;           ///< Coulomb coefficient of (d); unset: (d) is skipped
+  std::optional<double> mu_wall;      ///< μ of contacts touching a wall particle; unset: mu
+  double size = 1.0;                  ///< particle size ℓ (m): |S| in [0.02, 2] ℓ, δ in [0, 0.1] ℓ
+  double speed = 0.1;                 ///< |v_n|, |v_t| up to this (m/s); |ω_i − ω_j| up to speed/ℓ
+  double mass = 5.0;                  ///< m_eff in [0.1, 2] × this (kg)
+  double dt = 0.005;                  ///< Δt in [0.1, 1] × this (s)
+  int history_steps = 20;             ///< each history comes from up to this many evaluations
+  double stiffness_tolerance = 1e-6;  ///< relative excess over the stated bound allowed in (e)
+  double roundoff = 1e-12;            ///< relative tolerance of (c) and (d)
 };
 
 /// What check_law() found: failures counted per property, the first one described in words.
 struct CheckLawReport {
-  std::size_t cases = 0;        ///< contacts checked
-  std::size_t evaluations = 0;  ///< calls of evaluate()
-  std::size_t purity = 0;       ///< (a) failures
-  std::size_t finite = 0;       ///< (b) non-finite outputs
-  std::size_t energy = 0;       ///< (b) negative energies
-  std::size_t newton = 0;       ///< (c) failures (force or angular momentum)
-  std::size_t cone = 0;         ///< (d) failures
-  std::size_t stiffness = 0;    ///< (e) failures (including a stated bound that is negative or not finite)
-  std::size_t attractive = 0;   ///< contacts with f_n > 0 (net attraction), not a failure
-  bool cone_checked = false;    ///< options.mu was set
-  bool stiffness_stated = true; ///< false: the law returned StiffnessBound::unstated(), (e) skipped
-  double max_stiffness_ratio = 0;  ///< largest measured response / stated bound over (e)
-  std::string first_failure;    ///< "PROPERTY: what, case K: the input", empty when passed
+  std::size_t cases = 0;             ///< contacts checked
+  std::size_t evaluations = 0;       ///< calls of evaluate()
+  std::size_t purity = 0;            ///< (a) failures
+  std::size_t finite = 0;            ///< (b) non-finite outputs
+  std::size_t energy = 0;            ///< (b) negative energies
+  std::size_t newton = 0;            ///< (c) failures (force or angular momentum)
+  std::size_t cone = 0;              ///< (d) failures
+  std::size_t stiffness = 0;         ///< (e) failures (including a stated bound that is negative or not finite)
+  std::size_t attractive = 0;        ///< contacts with f_n > 0 (net attraction), not a failure
+  bool cone_checked = false;         ///< options.mu was set
+  bool stiffness_stated = true;      ///< false: the law returned StiffnessBound::unstated(), (e) skipped
+  double max_stiffness_ratio = 0;    ///< largest measured response / stated bound over (e)
+  std::string first_failure;         ///< "PROPERTY: what, case K: the input", empty when passed
   std::vector<std::string> remarks;  ///< what was skipped or is worth knowing, not failures
 
   /// Total number of failures.
@@ -244,15 +244,15 @@ template <ContactLaw L>
     next.vt = 0.5 * speed;
     if (!detail::same_outputs(r, again) || !same_history(r.history, again.history, next)) {
       fail(rep.purity, "purity: evaluating the same input and history twice gave different results (f_n " +
-                           detail::number(r.fn) + " then " + detail::number(again.fn) + ", f_t " + detail::number(r.ft) +
-                           " then " + detail::number(again.ft) + ")");
+                           detail::number(r.fn) + " then " + detail::number(again.fn) + ", f_t " +
+                           detail::number(r.ft) + " then " + detail::number(again.ft) + ")");
     }
     // (b) finite outputs, energy >= 0
     if (!(std::isfinite(r.fn) && std::isfinite(r.ft) && std::isfinite(r.couple) && std::isfinite(r.xi) &&
           std::isfinite(r.energy))) {
-      fail(rep.finite, "finite: a non-finite output (f_n = " + detail::number(r.fn) + ", f_t = " + detail::number(r.ft) +
-                           ", couple = " + detail::number(r.couple) + ", xi = " + detail::number(r.xi) +
-                           ", energy = " + detail::number(r.energy) + ")");
+      fail(rep.finite, "finite: a non-finite output (f_n = " + detail::number(r.fn) +
+                           ", f_t = " + detail::number(r.ft) + ", couple = " + detail::number(r.couple) +
+                           ", xi = " + detail::number(r.xi) + ", energy = " + detail::number(r.energy) + ")");
       continue;  // nothing else is meaningful
     }
     if (!(r.energy >= 0)) fail(rep.energy, "energy: negative stored energy " + detail::number(r.energy) + " J/m");
@@ -265,16 +265,16 @@ template <ContactLaw L>
     const Vec2 xj = c + size * rng.uniform(0.2, 1.0) * in.normal + size * rng.uniform(-0.5, 0.5) * perp(in.normal);
     const ContactGeometry g{c, in.normal, in.length, in.area, false};
     const ContactGeometry gs{c, -in.normal, in.length, in.area, false};
-    const PairLoads li = pair_loads(r, g, xi, xj);   // i's view: loads on i (and on j)
+    const PairLoads li = pair_loads(r, g, xi, xj);    // i's view: loads on i (and on j)
     const PairLoads lj = pair_loads(rs, gs, xj, xi);  // j's view: loads on j
     const double f_scale = li.force_i.norm() + lj.force_i.norm();
     if (!std::isfinite(rs.fn) || !std::isfinite(rs.ft) || !std::isfinite(rs.couple) ||
         (li.force_i + lj.force_i).norm() > options.roundoff * f_scale) {
       fail(rep.newton, "Newton's third law: the force on i is (" + detail::number(li.force_i.x()) + ", " +
                            detail::number(li.force_i.y()) + ") N/m but the law seen from j puts (" +
-                           detail::number(lj.force_i.x()) + ", " + detail::number(lj.force_i.y()) +
-                           ") N/m on j (f_n " + detail::number(r.fn) + " vs " + detail::number(rs.fn) + ", f_t " +
-                           detail::number(r.ft) + " vs " + detail::number(rs.ft) + ")");
+                           detail::number(lj.force_i.x()) + ", " + detail::number(lj.force_i.y()) + ") N/m on j (f_n " +
+                           detail::number(r.fn) + " vs " + detail::number(rs.fn) + ", f_t " + detail::number(r.ft) +
+                           " vs " + detail::number(rs.ft) + ")");
     } else {
       const double l_own = li.torque_i + li.torque_j + cross(xi, li.force_i) - cross(xj, li.force_i);
       const double l_both = li.torque_i + lj.torque_i + cross(xi, li.force_i) + cross(xj, lj.force_i);
@@ -282,9 +282,10 @@ template <ContactLaw L>
                              xj.norm() * lj.force_i.norm() + std::abs(r.couple) + std::abs(rs.couple);
       if (std::abs(l_own) > options.roundoff * t_scale + 4 * eps * t_scale ||
           std::abs(l_both) > options.roundoff * t_scale + 4 * eps * t_scale) {
-        fail(rep.newton, "Newton's third law: angular momentum is not conserved: tau_i + tau_j + x_i x F_i + x_j x F_j = " +
-                             detail::number(l_both) + " N (couple " + detail::number(r.couple) + " on i, " +
-                             detail::number(rs.couple) + " seen from j)");
+        fail(rep.newton,
+             "Newton's third law: angular momentum is not conserved: tau_i + tau_j + x_i x F_i + x_j x F_j = " +
+                 detail::number(l_both) + " N (couple " + detail::number(r.couple) + " on i, " +
+                 detail::number(rs.couple) + " seen from j)");
       }
     }
 
@@ -327,7 +328,8 @@ template <ContactLaw L>
       p.vt += hv;
       const R rt = evaluate(p, h);
       check(std::abs(rt.ft - r.ft), bound.stiffness * hv * in.dt + in.m_eff * bound.damping_rate * hv,
-            16 * eps * (std::abs(rt.ft) + std::abs(r.ft)), "the tangential force for a step of v_t (displacement v_t dt)");
+            16 * eps * (std::abs(rt.ft) + std::abs(r.ft)),
+            "the tangential force for a step of v_t (displacement v_t dt)");
     }
   }
   if (rep.cone_checked && rep.attractive > 0) {
