@@ -23,7 +23,6 @@
 #include <gouge/io/progress.hpp>
 #include <gouge/io/vtk.hpp>
 #include <gouge/sample/sample.hpp>
-#include <gouge/sim/archive.hpp>
 #include <gouge/sim/simulation.hpp>
 #include <gouge/stats/avalanche.hpp>
 
@@ -80,7 +79,7 @@ template <LawSpec Spec>
 namespace detail {
 
 inline constexpr std::string_view checkpoint_kind = "gouge experiment checkpoint";
-inline constexpr std::uint32_t checkpoint_version = 3;
+inline constexpr std::uint32_t checkpoint_version = 4;
 
 /// A pre-event snapshot kept on disk (one of the largest events so far).
 struct KeptEvent {
@@ -181,18 +180,23 @@ class Driver {
 
   /// Restores the checkpoint; false when the run has already reached its target (nothing changed).
   bool resume() {
+    // one archive: the configuration's identity, the simulation's named entries, the driver's state
     io::BinaryReader reader(paths_.checkpoint, checkpoint_kind, checkpoint_version);
     std::string stored;
-    std::vector<std::byte> sim_bytes;
-    reader(stored, sim_bytes, state_);
-    reader.finish();
+    reader(stored);
     if (stored != identity(cfg_))
       throw io::IoError(fmt::format("{}: was written for another configuration than {} (only run.steps and "
                                     "run.strain may change on --resume)",
                                     paths_.checkpoint.string(), paths_.config.string()));
-    MemoryReader mr(sim_bytes);
-    sim_.serialize(mr);
-    if (!mr.done()) throw io::IoError(fmt::format("{}: simulation state has trailing bytes", paths_.checkpoint.string()));
+    try {
+      sim_.serialize(reader);
+    } catch (const io::ArchiveError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw io::ArchiveError(fmt::format("{}: {}", paths_.checkpoint.string(), e.what()));
+    }
+    reader(state_);
+    reader.finish();
     if (sim_.steps() >= total_) {
       std::printf("%s: %s is already at step %llu (strain %.6g), at or past the target of %llu steps: nothing to do\n",
                   program_.c_str(), req_.dir.string().c_str(), static_cast<unsigned long long>(sim_.steps()),
@@ -339,10 +343,10 @@ class Driver {
     ev_->sync();
     DriverState saved = state_;
     saved.wall_seconds += seconds;
-    MemoryWriter mw;
-    sim_.serialize(mw);
     io::BinaryWriter w(checkpoint_kind, checkpoint_version);
-    w(identity(cfg_), mw.bytes(), saved);
+    w(identity(cfg_));
+    sim_.serialize(w);
+    w(saved);
     w.commit(path);
     write_summary_file(saved.wall_seconds, seconds, first, completed);
   }
