@@ -19,6 +19,8 @@
 #include <sstream>
 #include <variant>
 
+#include <unistd.h>
+
 namespace gouge::experiment {
 
 ConfigError::ConfigError(std::string source, std::string key, std::uint32_t line, const std::string& message)
@@ -72,14 +74,16 @@ struct Range {
   bool lo_open = false;
   double hi = std::numeric_limits<double>::infinity();
   bool hi_open = false;
+  std::string_view why = {};  ///< the reason for the bounds, shown when a value is refused
 
   void check(double x) const {
     const bool ok = (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
     if (ok) return;
-    std::string lo_text = std::isinf(lo) ? "" : fmt::format("{} {}", lo_open ? ">" : "≥", lo);
-    std::string hi_text = std::isinf(hi) ? "" : fmt::format("{} {}", hi_open ? "<" : "≤", hi);
-    throw FieldError{fmt::format("expected a value {}{}{}, got {}", lo_text,
-                                 lo_text.empty() || hi_text.empty() ? "" : " and ", hi_text, x)};
+    std::string lo_text = std::isinf(lo) ? "" : fmt::format("{} {:g}", lo_open ? ">" : "≥", lo);
+    std::string hi_text = std::isinf(hi) ? "" : fmt::format("{} {:g}", hi_open ? "<" : "≤", hi);
+    throw FieldError{fmt::format("expected a value {}{}{}, got {:g}{}", lo_text,
+                                 lo_text.empty() || hi_text.empty() ? "" : " and ", hi_text, x,
+                                 why.empty() ? "" : fmt::format(" ({})", why))};
   }
 };
 constexpr Range positive{0.0, true};
@@ -113,7 +117,7 @@ Field number(std::string_view name, std::string_view unit, std::string_view mean
 
 template <class Access>
 Field integer(std::string_view name, std::string_view unit, std::string_view meaning, std::int64_t lo, std::int64_t hi,
-              Access access) {
+              Access access, std::string_view why = {}) {
   using T = std::remove_reference_t<decltype(access(std::declval<ExperimentConfig&>()))>;
   return {std::string(name),
           std::string(unit),
@@ -122,9 +126,10 @@ Field integer(std::string_view name, std::string_view unit, std::string_view mea
           [=](ExperimentConfig& c, const Value& v) {
             const std::int64_t x = as_integer(v);
             if (x < lo || x > hi) {
-              throw FieldError{hi == std::numeric_limits<std::int64_t>::max()
-                                   ? fmt::format("expected an integer ≥ {}, got {}", lo, x)
-                                   : fmt::format("expected an integer from {} to {}, got {}", lo, hi, x)};
+              throw FieldError{(hi == std::numeric_limits<std::int64_t>::max()
+                                    ? fmt::format("expected an integer ≥ {}, got {}", lo, x)
+                                    : fmt::format("expected an integer from {} to {}, got {}", lo, hi, x)) +
+                               (why.empty() ? std::string() : fmt::format(" ({})", why))};
             }
             access(c) = static_cast<T>(x);
           },
@@ -219,7 +224,10 @@ const std::vector<Field>& base_schema() {
           "sample.spacing", "m", "lattice spacing l (mean cell area l^2)", positive,
           [](auto& c) -> auto& { return c.sample.spacing; }),
       number(
-          "sample.lambda", "-", "target mean aspect ratio <lambda> of the cells (1 = unstretched)", Range{1.0, false},
+          "sample.lambda", "-", "target mean aspect ratio <lambda> of the cells (1 = unstretched)",
+          Range{1.0, false, sample::max_lambda, false,
+                "the generator's stretch saturates near <lambda> = 5e7 and beyond 100 a cell is longer than any "
+                "useful sample"},
           [](auto& c) -> auto& { return c.sample.lambda; }),
       Field{"sample.orientation", "deg", "long axes: \"H\" (along x), \"V\" (along y) or an angle from x",
             Kind::orientation,
@@ -324,7 +332,8 @@ const std::vector<Field>& base_schema() {
       number(
           "run.dt", "s", "time step", positive, [](auto& c) -> auto& { return c.run.dt; }),
       number(
-          "run.shear_rate", "1/s", "shear rate gamma-dot of the walls", positive,
+          "run.shear_rate", "1/s", "shear rate gamma-dot of the walls",
+          Range{0.0, true, 1e6, false, "the wall speeds and positions must stay finite"},
           [](auto& c) -> auto& { return c.run.shear_rate; }),
       with_effect(number(
                       "run.strain", "-", "total shear strain gamma to run (written derived when run.steps > 0)",
@@ -346,7 +355,8 @@ const std::vector<Field>& base_schema() {
           Names<WallMode, 2>{{{"symmetric", WallMode::symmetric}, {"bottom-fixed", WallMode::bottom_fixed}}},
           [](auto& c) -> auto& { return c.run.wall_mode; }),
       number(
-          "run.skin", "-", "Verlet-list skin in units of the mean cell size l (speed only)", positive,
+          "run.skin", "-", "Verlet-list skin in units of the mean cell size l (speed only)",
+          Range{0.0, true, 10.0, false, "a skin above 10 cells lists far more pairs than it saves rebuilds"},
           [](auto& c) -> auto& { return c.run.skin; }),
       choice(
           "run.time_step_check",
@@ -527,6 +537,20 @@ Value parse_value_text(std::string_view text, Kind kind) {
   return std::string(text);
 }
 
+/// The least sample.nx that the simulation accepts for an isotropic sample (validate_impl).
+constexpr int min_nx = 5;
+
+/// Peak memory of a run of an nx × ny sample (bytes), from two measured runs (see validate_impl).
+double run_memory_bytes(int nx, int ny) noexcept {
+  return 5.3e6 + 4.5e3 * static_cast<double>(nx) * static_cast<double>(ny);
+}
+
+/// The machine's physical memory (bytes), 0 when unknown.
+double physical_memory_bytes() noexcept {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
 /// Cross-key rules; `line` gives the line of a key when known.
 void validate_impl(const ExperimentConfig& c, std::string_view source,
                    const std::function<std::uint32_t(std::string_view)>& line) {
@@ -569,6 +593,35 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
          fmt::format("strain {} at run.shear_rate = {} 1/s and run.dt = {} s is {} steps: expected "
                      "1 to 1e18 steps; change run.strain or set run.steps",
                      c.run.strain, c.run.shear_rate, c.run.dt, c.run.strain / (c.run.shear_rate * c.run.dt)));
+  }
+  // Bounds within the schema's ranges (checked here so that the schema's messages stay as they are).
+  // The Verlet list needs a period of more than twice the neighbour range (two particle diameters
+  // plus the skin): measured, nx = 5 is the least an isotropic sample runs with (nx = 4 works
+  // only for cells stretched along x; stretched along y needs more, which the simulation reports).
+  if (c.sample.nx < min_nx) {
+    fail("sample.nx", fmt::format("{} cells across are too few: expected at least {} (the period must exceed "
+                                  "twice the neighbour range, two particle diameters plus the skin)",
+                                  c.sample.nx, min_nx));
+  }
+  // Masses ρ l², inertias ρ l⁴, contact times √(m/k_n) and energies k_n l² must stay finite and
+  // normal: each of spacing, density and k_n within 30 (spacing 9) orders of magnitude of 1.
+  const auto bounded = [&](std::string_view key, double x, double lo, double hi, std::string_view unit,
+                           std::string_view what) {
+    if (!(x >= lo && x <= hi))
+      fail(key, fmt::format("{:g} {} is outside [{:g}, {:g}] {}: {} would not be representable", x, unit, lo, hi, unit,
+                            what));
+  };
+  bounded("sample.spacing", c.sample.spacing, 1e-9, 1e9, "m", "masses, inertias and contact times");
+  bounded("material.density", c.material.density, 1e-30, 1e30, "kg/m^2", "masses, contact times and energies");
+  bounded("material.kn", c.material.kn, 1e-30, 1e30, "N/m", "contact times, forces and energies");
+  // memory: gouge-shear's peak RSS measured (/usr/bin/time -v, 2 steps, docs/io.md) at 128x128
+  // (77.7 MB) and 256x256 (295 MB): 5.3 MB + 4.5 kB per lattice cell
+  if (const double need = run_memory_bytes(c.sample.nx, c.sample.ny), have = physical_memory_bytes();
+      have > 0 && need > have) {
+    fail(c.sample.nx >= c.sample.ny ? "sample.nx" : "sample.ny",
+         fmt::format("sample.nx x sample.ny = {} x {} cells would need about {:.3g} GB (4.5 kB per cell), more than "
+                     "the {:.3g} GB of memory of this machine",
+                     c.sample.nx, c.sample.ny, need / 1e9, have / 1e9));
   }
   if (c.events.profile_bins > c.sample.ny) {
     fail("events.profile_bins", fmt::format("{} bins exceed sample.ny = {} rows", c.events.profile_bins, c.sample.ny));
@@ -692,7 +745,18 @@ void apply_overrides(ExperimentConfig& config, std::span<const std::string> assi
   const std::string source = "--set";
   ExperimentConfig updated = config;
   const std::vector<Field> fields = schema(config.law.keys);
-  for (const std::string_view assignment : assignments) {
+  // As in a file: material.damping is applied before the other keys, and restitution_n or
+  // damping_n only mean "explicit" or "rate" when material.damping is not given, so that a preset
+  // and a conflicting value are refused whatever their order.
+  const auto sets_damping = [](std::string_view a) {
+    std::string name(a.substr(0, a.find('=')));
+    std::erase_if(name, [](char ch) { return ch == ' ' || ch == '\t'; });
+    return name == "material.damping";
+  };
+  std::vector<std::string_view> ordered(assignments.begin(), assignments.end());
+  std::stable_partition(ordered.begin(), ordered.end(), sets_damping);
+  const bool damping_given = std::any_of(ordered.begin(), ordered.end(), sets_damping);
+  for (const std::string_view assignment : ordered) {
     const auto eq = assignment.find('=');
     if (eq == std::string_view::npos) {
       throw ConfigError(source, std::string(assignment), 0, "expected table.key=value");
@@ -706,7 +770,7 @@ void apply_overrides(ExperimentConfig& config, std::span<const std::string> assi
     } catch (const FieldError& e) {
       throw ConfigError(source, name, 0, e.message);
     }
-    if (name == "material.restitution_n" || name == "material.damping_n") mark_damping(updated, name);
+    if (!damping_given && (name == "material.restitution_n" || name == "material.damping_n")) mark_damping(updated, name);
     resolve(updated);
   }
   validate_impl(updated, source, [](std::string_view) { return 0U; });

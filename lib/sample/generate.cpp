@@ -92,11 +92,17 @@ void check_options(const SampleOptions& o) {
     throw std::invalid_argument(
         fmt::format("nx × ny = {} × {} is too large (at most 2^24 cells, 2^21 per side)", o.nx, o.ny));
   }
-  if (!(o.spacing > 0) || !std::isfinite(o.spacing)) {
-    throw std::invalid_argument(fmt::format("spacing must be a positive finite length in metres (got {})", o.spacing));
+  if (!(o.spacing >= 1e-9 && o.spacing <= 1e9)) {
+    throw std::invalid_argument(fmt::format(
+        "spacing must be a length from 1e-9 to 1e9 m, so that areas, masses and contact times stay representable "
+        "(got {:g})",
+        o.spacing));
   }
-  if (!(o.lambda >= 1) || !std::isfinite(o.lambda)) {
-    throw std::invalid_argument(fmt::format("lambda must be a finite aspect ratio ≥ 1 (got {})", o.lambda));
+  if (!(o.lambda >= 1 && o.lambda <= max_lambda)) {
+    throw std::invalid_argument(fmt::format(
+        "lambda must be an aspect ratio from 1 to {:g} (the stretch saturates near 5e7, and a cell of aspect ratio "
+        "{:g} already spans {:g} lattice spacings) (got {:g})",
+        max_lambda, max_lambda, std::sqrt(max_lambda), o.lambda));
   }
   if (!std::isfinite(o.orientation_deg)) {
     throw std::invalid_argument(fmt::format("orientation must be a finite angle in degrees (got {})", o.orientation_deg));

@@ -47,12 +47,16 @@ struct Sample {
   std::vector<Kind> kinds;               ///< one per cell
 };
 
+/// The largest ⟨λ⟩ accepted (sample.lambda, gouge-sample --lambda): a cell of aspect ratio 100
+/// already spans 10 lattice spacings; the stretch saturates at ⟨λ⟩ ≈ 5.1×10^7 for λ ≥ 10^8.
+inline constexpr double max_lambda = 100.0;
+
 /// Parameters of generate(). Defaults: the paper's 16 × 16 isotropic sample with ℓ = 1 m.
 struct SampleOptions {
   int nx = 16;                   ///< lattice columns, ≥ 3 (the period is Lx = nx ℓ before stretching)
   int ny = 16;                   ///< lattice rows, ≥ 3 (bottom and top rows are the walls)
-  double spacing = 1.0;          ///< lattice spacing ℓ (m), > 0
-  double lambda = 1.0;           ///< requested mean aspect ratio ⟨λ⟩; exactly 1 means no stretch
+  double spacing = 1.0;          ///< lattice spacing ℓ (m), in [1e-9, 1e9]
+  double lambda = 1.0;           ///< requested mean aspect ratio ⟨λ⟩ in [1, max_lambda]; exactly 1 means no stretch
   double orientation_deg = 0;    ///< direction θ0 of the long axes from x: H = 0, V = 90 (degrees)
   std::uint64_t seed = 1;        ///< seed of the std::mt19937_64 that places the lattice seeds
   double shrink = 1.0;           ///< scale each cell by this factor about its centroid, (0, 1]; 1 = off
