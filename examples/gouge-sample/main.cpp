@@ -6,7 +6,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <exception>
+#include <filesystem>
+#include <system_error>
 #include <iostream>
 #include <string>
 
@@ -17,10 +20,13 @@ int main(int argc, char** argv) {
   app.add_option("--nx", opt.nx, "lattice columns (>= 3)")->capture_default_str();
   app.add_option("--ny", opt.ny, "lattice rows (>= 3); bottom and top rows are the walls")->capture_default_str();
   app.add_option("--spacing", opt.spacing, "lattice spacing in metres (> 0)")->capture_default_str();
-  app.add_option("--lambda", opt.lambda, "mean aspect ratio <lambda>; 1 = no stretch")->capture_default_str();
+  app.add_option("--lambda", opt.lambda, "mean aspect ratio <lambda> in [1, 100]; 1 = no stretch")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, gouge::sample::max_lambda));
   app.add_option("--orientation", orientation, "long axes: H (along x), V (along y) or degrees from x")
       ->capture_default_str();
-  app.add_option("--seed", opt.seed, "random seed (std::mt19937_64)")->capture_default_str();
+  std::string seed = std::to_string(opt.seed);
+  app.add_option("--seed", seed, "random seed (std::mt19937_64), an integer from 0 to 2^64-1")->capture_default_str();
   app.add_option("--shrink", opt.shrink, "shrink each cell about its centroid by this factor, (0, 1]; 1 = off")
       ->capture_default_str();
   app.add_option("--out", out, "sample file to write")->required();
@@ -35,6 +41,22 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "gouge-sample: error: --" << e.what() << '\n';
     return 2;
+  }
+  // an unsigned parse that refuses a sign (CLI11 would wrap -1 to 2^64 - 1)
+  if (auto [p, ec] = std::from_chars(seed.data(), seed.data() + seed.size(), opt.seed);
+      seed.empty() || ec != std::errc{} || p != seed.data() + seed.size()) {
+    std::cerr << "gouge-sample: error: --seed: expected an integer from 0 to 18446744073709551615, got \"" << seed
+              << "\"\n";
+    return 2;
+  }
+  // nothing is written when an output cannot be: check the SVG's directory before the sample
+  if (!svg.empty()) {
+    const std::filesystem::path dir = std::filesystem::path(svg).parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) {
+      std::cerr << "gouge-sample: error: --svg " << svg << ": the directory " << dir.string() << " does not exist\n";
+      return 2;
+    }
   }
   try {
     gouge::sample::SampleReport r;
