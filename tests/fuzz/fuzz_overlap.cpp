@@ -124,6 +124,18 @@ bool finite(const Overlap& o) {
 
 }  // namespace
 
+/// Bit-for-bit equality of two results (every field, the used crossings included).
+static bool same(const Overlap& x, const Overlap& y) {
+  if (x.area != y.area || x.centroid != y.centroid || x.line != y.line || x.normal != y.normal ||
+      x.length != y.length || x.n_crossings != y.n_crossings || x.flags != y.flags)
+    return false;
+  for (int k = 0; k < x.n_crossings && k < static_cast<int>(x.crossings.size()); ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (x.crossings[i].point != y.crossings[i].point || x.crossings[i].exit != y.crossings[i].exit) return false;
+  }
+  return true;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n_bytes) {
   Bytes in{data, n_bytes};
   const std::uint32_t mode = in.take(1);
@@ -159,6 +171,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n_by
   // Antisymmetry is exact: the pair is computed in one canonical order whichever way it is given.
   if (o.area != r.area || o.flags != swap_ab(r.flags) || o.line != -r.line || o.centroid != r.centroid)
     fail("overlap(b, a) is not overlap(a, b) seen from b", a, b, o);
+
+  // The boxed overload that the simulation calls gives the unboxed result bit for bit, also for
+  // b's periodic image (b and its box shifted in x, as the contact loop makes them).
+  {
+    const Overlap boxed = geo::overlap(a, geo::bounding_box(a.vertices()), b, geo::bounding_box(b.vertices()));
+    if (!same(boxed, geo::overlap(a, b))) fail("overlap(a, box_a, b, box_b) differs from overlap(a, b)", a, b, o);
+    const double shift = static_cast<double>(static_cast<std::int32_t>(in.take(1) % 5) - 2) * size;
+    Polygon image;
+    for (const Vec2& v : b.vertices()) image.push_back({v.x() - shift, v.y()});
+    geo::Box box_image = geo::bounding_box(b.vertices());
+    box_image.lo.x() -= shift;
+    box_image.hi.x() -= shift;
+    const Overlap shifted = geo::overlap(a, geo::bounding_box(a.vertices()), image.vertices(), box_image);
+    if (!same(shifted, geo::overlap(a, image))) fail("boxed overlap with a shifted image differs", a, image, shifted);
+  }
 
   // Boost.Geometry as the oracle of the area.
   std::vector<bg::model::polygon<Vec2, false, false>> out;
