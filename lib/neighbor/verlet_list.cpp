@@ -31,6 +31,18 @@ void VerletList::build(const NeighborInput& in) {
     y_hi = k == 0 ? in.y[k] : std::max(y_hi, in.y[k]);
   }
   const double range = 2.0 * r_max + skin_;
+  // Input validation: the grid's integer casts below need finite coordinates, x within 10^9
+  // periods (so that wrapping stays exact to a fraction of a cell) and fewer than 2^24 rows. A run
+  // that blew up, or a crafted checkpoint's velocities, ends here with a message, not in a cast.
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(std::isfinite(in.y[k]) && std::abs(in.x[k]) <= 1e9 * width_))
+      throw std::runtime_error("VerletList: particle " + std::to_string(k) + " is at (" + std::to_string(in.x[k]) +
+                               ", " + std::to_string(in.y[k]) +
+                               ") m: not finite, or more than 10^9 periods from the origin");
+  }
+  if (!(range > 0.0 && std::isfinite(range) && (y_hi - y_lo) / range < 16777216.0 && width_ / range < 16777216.0))
+    throw std::runtime_error("VerletList: the particles spread over " + std::to_string(y_hi - y_lo) +
+                             " m in y, more than 2^24 interaction ranges of " + std::to_string(range) + " m");
   if (width_ < 2.0 * range)
     throw std::invalid_argument("VerletList: period " + std::to_string(width_) +
                                 " m is shorter than twice the interaction range " + std::to_string(range) +
@@ -158,9 +170,9 @@ void VerletList::validate(const NeighborInput& in) const {
     y_hi = k == 0 ? y_ref_[k] : std::max(y_hi, y_ref_[k]);
   }
   for (std::size_t k = 0; k < n; ++k)
-    if (!(std::abs(x_ref_[k]) <= 1e12 * width_))
+    if (!(std::abs(x_ref_[k]) <= 1e9 * width_))
       throw std::runtime_error("checkpoint: neighbor.x_ref[" + std::to_string(k) + "] = " + std::to_string(x_ref_[k]) +
-                               " m is more than 10^12 periods from the origin");
+                               " m is more than 10^9 periods from the origin");
   const double range = 2.0 * r_max + skin_;
   // the grid of a rebuild has one row per range: bound it before building (memory, integer casts)
   if (!((y_hi - y_lo) / range < 1e6))

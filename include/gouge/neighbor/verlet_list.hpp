@@ -58,7 +58,9 @@ class VerletList {
 
   /// Rebuilds the list from the current configuration and remembers it as the reference.
   /// Throws std::invalid_argument if the period is shorter than twice the largest interaction
-  /// range (2 r_max + skin), where minimum image would miss pairs.
+  /// range (2 r_max + skin), where minimum image would miss pairs, and std::runtime_error if a
+  /// position is not finite or x is more than 10^9 periods from 0, or the particles spread over
+  /// 2^24 ranges or more in y (the grid could not be indexed).
   void build(const NeighborInput& in);
 
   /// True when some particle's vertices may have moved more than skin/2 since the last build
@@ -101,7 +103,7 @@ class VerletList {
 
   /// validate(in.x.size()), and the pairs are exactly those that build() makes from the reference
   /// configuration (in's radii and groups; in's positions are not used), so that a restored list
-  /// is the one the run had. The reference x must lie within 10^12 periods of 0 and the reference y
+  /// is the one the run had. The reference x must lie within 10^9 periods of 0 and the reference y
   /// span less than 10^6 interaction ranges (a rebuild's grid stays small).
   void validate(const NeighborInput& in) const;
 

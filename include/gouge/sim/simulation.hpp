@@ -416,13 +416,13 @@ class Simulation {
     if (step_ > max_checkpoint_steps)
       fail(fmt::format("sim.step = {} is above 2^53 = {} (step x dt would not be exact)", step_, max_checkpoint_steps));
     const double t = time();
-    // positions: near the sample (x within 10^12 periods, y within a gap of the wall lines), so
+    // positions: near the sample (x within 10^9 periods, y within a gap of the wall lines), so
     // that the next rebuild's grid stays small; walls exactly where the step count puts them
     const double margin = gap_ + 10.0 * mean_size_;
     for (std::size_t k = 0; k < n_; ++k) {
       const double x = integ_.position(k), y = integ_.position(n_ + k);
-      if (!(std::abs(x) <= 1e12 * width_))
-        fail(fmt::format("particle {} is at x = {:g} m, more than 10^12 periods from the origin", k, x));
+      if (!(std::abs(x) <= 1e9 * width_))
+        fail(fmt::format("particle {} is at x = {:g} m, more than 10^9 periods from the origin", k, x));
       if (!(y >= y_bottom_ - margin && y <= y_bottom_ + gap_ + margin))
         fail(fmt::format("particle {} is at y = {:g} m, more than the gap {:g} m outside the walls at {:g} and {:g} m",
                          k, y, gap_, y_bottom_, y_bottom_ + gap_));
