@@ -101,7 +101,7 @@ TEST_CASE("skin and shear rate have ranges, printed short", "[config][values]") 
   CHECK_THAT(overrides_error({"run.skin=1e300"}), Contains("--set: run.skin: expected a value > 0 and ≤ 10"));
 }
 
-TEST_CASE("--set damping conflicts behave as in a file, whatever the order", "[config][values]") {
+TEST_CASE("damping conflicts in --set behave as in a file, whatever the order", "[config][values]") {
   const std::string file =
       parse_error("[material]\ndamping = \"paper-literal\"\nrestitution_n = 0.5\n");
   CHECK_THAT(file, Contains("0.5 conflicts with material.damping = \"paper-literal\""));

@@ -1,7 +1,7 @@
 // libFuzzer target: the checkpoint reader. The input is an archive payload; it is wrapped in a
 // valid header and checksum (so that the fuzzer reaches the structure, as a crafted file with a
 // recomputed checksum does) and restored into a small sheared simulation, either straight from
-// io::BinaryReader or, as gouge-shear does, through a MemoryReader of the simulation's bytes. A
+// io::BinaryReader (as gouge-shear does) or through a MemoryReader of the simulation's bytes. A
 // restore must succeed or throw std::runtime_error; a state it accepts must step without a memory
 // error (a SimulationError is fine).
 //
@@ -74,27 +74,6 @@ std::vector<std::byte> payload(std::uint64_t steps, int mode) {
   return out;
 }
 
-/// MemoryReader resizes a vector to the stored size before it checks that the bytes are there
-/// (sim/archive.hpp), so a huge stored size is a huge allocation (std::bad_alloc, or the fuzzer's
-/// malloc limit): such inputs are skipped here, the rest goes to the reader.
-bool sizes_within(const std::vector<std::byte>& b) {
-  std::size_t pos = 0;
-  while (pos < b.size()) {
-    std::uint64_t n = 0, s = 0;
-    if (b.size() - pos < 8) return true;
-    std::memcpy(&n, b.data() + pos, 8);
-    pos += 8;
-    if (n > b.size() - pos) return true;
-    pos += n;
-    if (b.size() - pos < 8) return true;
-    std::memcpy(&s, b.data() + pos, 8);
-    pos += 8;
-    if (s > b.size() - pos) return false;
-    pos += s;
-  }
-  return true;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -131,7 +110,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else {
       std::vector<std::byte> bytes;
       reader(bytes);
-      if (!sizes_within(bytes)) return 0;
       gouge::MemoryReader mr(bytes);
       sim.serialize(mr);
     }

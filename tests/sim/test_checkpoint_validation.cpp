@@ -251,3 +251,20 @@ TEST_CASE("truncated or reordered checkpoints are refused", "[sim][checkpoint]")
   for (const std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{40}, f.good.size() / 2, f.good.size() - 1})
     f.refused(Bytes(f.good.begin(), f.good.begin() + static_cast<std::ptrdiff_t>(keep)), "checkpoint");
 }
+
+TEST_CASE("a stored vector size larger than the bytes left is refused before allocating", "[sim][checkpoint]") {
+  std::vector<std::byte> bytes;
+  const auto put = [&](const void* p, std::size_t n) {
+    const auto* b = static_cast<const std::byte*>(p);
+    bytes.insert(bytes.end(), b, b + n);
+  };
+  const std::string name = "v";
+  const std::uint64_t n = name.size(), huge = std::uint64_t{1} << 62;
+  put(&n, 8);
+  put(name.data(), name.size());
+  put(&huge, 8);
+  gouge::MemoryReader r(bytes);
+  std::vector<double> v;
+  CHECK_THROWS_WITH(r("v", v), Catch::Contains("truncated in entry 'v'"));
+  CHECK(v.empty());
+}

@@ -72,6 +72,8 @@ class MemoryReader {
     const std::size_t size = header(name);
     if (size % sizeof(T) != 0)
       throw std::runtime_error("checkpoint entry '" + std::string(name) + "' is not a whole number of elements");
+    if (size > bytes_.size() - pos_)  // before allocating: a stored size may be anything
+      throw std::runtime_error("checkpoint truncated in entry '" + std::string(name) + "'");
     values.resize(size / sizeof(T));
     take(values.data(), size, name);
   }
