@@ -2,6 +2,8 @@
 #include <gouge/experiment/config.hpp>
 
 #include <catch2/catch.hpp>
+
+#include "support/config_error.hpp"
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -21,16 +23,7 @@ using gouge::WallMode;
 
 namespace {
 
-/// The message of the ConfigError that parsing `text` throws (fails the test if none).
-std::string parse_error(const std::string& text) {
-  try {
-    (void)parse_config(text, "exp.toml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  FAIL("no ConfigError for:\n" << text);
-  return {};
-}
+using gouge::testing::parse_error;
 
 std::string override_error(std::string_view assignment) {
   ExperimentConfig c;

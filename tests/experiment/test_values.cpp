@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/config_error.hpp"
+
 #include <string>
 #include <vector>
 
@@ -17,15 +19,7 @@ using gouge::Damping;
 
 namespace {
 
-std::string parse_error(const std::string& text) {
-  try {
-    (void)parse_config(text, "exp.toml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  FAIL("no ConfigError for:\n" << text);
-  return {};
-}
+using gouge::testing::parse_error;
 
 std::string overrides_error(const std::vector<std::string>& sets) {
   ExperimentConfig c;
