@@ -32,7 +32,7 @@ void BM_TimeseriesRow(benchmark::State& state) {
     o.time += 0.5;
     o.strain = o.time * 1.25e-5;
     o.kinetic = 1e-5 * (1.0 + std::sin(o.time));
-    w.write_row(row(timeseries_columns, TimeseriesRecord{o, 1e-6}));
+    w.write_row(row(timeseries_columns, TimeseriesRecord{o, 1e-6, 2e-6, 3e-6}));
   }
   state.SetItemsProcessed(state.iterations());
 }

@@ -34,6 +34,7 @@ def run(exe, out, seed, integrator, dt):
     every = round(100 * 0.005 / dt)  # the same time between rows at every Δt
     args = [exe, "--set", f"sample.seed={seed}", "--set", f"run.integrator={integrator}", "--set", f"run.dt={dt}",
             "--set", "run.time_step_check=off", "--set", f"output.timeseries_every={every}",
+            "--set", "events.k0_method=profile", "--set", "events.transient_strain=0.005",
             "--set", "output.snapshot_every=0", "--set", "output.snapshots_before_events=0", "--out", d, "--force"]
     r = subprocess.run(args, capture_output=True, text=True)
     if r.returncode != 0:

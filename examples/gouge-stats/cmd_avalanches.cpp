@@ -2,8 +2,10 @@
 // timeseries.csv), with optional threshold/gap sweep and event table.
 #include "command.hpp"
 
+#include <gouge/experiment/columns.hpp>
 #include <gouge/stats/avalanche.hpp>
 #include <gouge/stats/powerlaw.hpp>
+#include <gouge/stats/running.hpp>
 #include <gouge/stats/table.hpp>
 
 #include <fmt/format.h>
@@ -25,8 +27,8 @@ namespace {
 struct AvalancheArgs {
   std::string file, column = "kinetic_energy", time_column = "time", strain_column = "strain", k0_column = "k0", events;
   std::vector<std::string> extra;
-  std::optional<double> threshold, threshold_factor, start_strain;
-  double min_gap = 0.0, shear_rate = 1.0;
+  std::optional<double> threshold, threshold_factor, start_strain, baseline_window;
+  double min_gap = 0.0, shear_rate = 1.0, baseline_quantile = 0.5, stiffness_window = 0.0016, transient_strain = 0.2;
   std::vector<double> sweep_thresholds, sweep_gaps;
 };
 
@@ -34,32 +36,42 @@ nlohmann::json fit_json(const PowerLawFit& f) {
   return {{"alpha", f.alpha}, {"xmin", f.xmin}, {"n_tail", f.n_tail}, {"ks_distance", f.ks_distance}, {"sigma", f.sigma}};
 }
 
-/// The columns of gouge-shear's events.csv, in its order (include/gouge/io/csv.hpp and
-/// examples/gouge-shear/experiment.cpp), then ours.
-constexpr const char* event_header =
-    "start_time,end_time,start_strain,duration,released_energy,peak_kinetic_energy,end_strain,stress_drop,"
-    "stored_energy_drop,sliding_fraction_before,samples,size,runs,truncated";
+using experiment::Channel;
 
-/// Standard channels of the events file: the time-series columns they come from (when present).
-constexpr std::size_t ch_stress = 0, ch_stored = 1, ch_sliding = 2;
-constexpr std::array<const char*, 3> standard_channels = {"shear_stress", "stored_energy", "sliding_fraction"};
+/// The time-series columns of the standard channels (gouge-shear's names); the stiffness channel
+/// is computed from shear_stress and strain, as gouge-shear does.
+constexpr std::array<const char*, 5> standard_channels = {"shear_stress", "stored_energy", "sliding_fraction", "",
+                                                           "friction_ratio"};
 
-/// Writes the events as CSV (write_file_atomically: no half-written file, no temporary left).
+/// The channel an events.csv column is made from, if any (its cells are empty when the time
+/// series lacks that channel).
+std::optional<std::size_t> channel_of(std::string_view column) {
+  if (column.starts_with("stress_drop") || column == "shear_stress_before") return experiment::channel_stress;
+  if (column.starts_with("stored_energy")) return experiment::channel_stored;
+  if (column.starts_with("sliding_fraction")) return experiment::channel_sliding;
+  if (column == "stiffness") return experiment::channel_stiffness;
+  if (column.starts_with("friction_ratio")) return experiment::channel_friction;
+  return std::nullopt;
+}
+
+/// Writes the events with gouge-shear's events.csv columns (experiment/columns.hpp: the same
+/// table), then `truncated` and the --extra columns (write_file_atomically: no half-written file).
 void write_events(const std::string& path, const std::vector<Avalanche>& events, const std::vector<Avalanche>& user,
-                  const std::array<bool, 3>& have_standard, const std::vector<std::string>& extra) {
+                  const std::array<bool, max_extra_channels>& have, const std::vector<std::string>& extra,
+                  double transient_strain) {
+  const auto& columns = experiment::event_columns;
   write_file_atomically(path, "--events", [&](std::ostream& out) {
-    out << event_header;
+    for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].name;
+    out << ",truncated";
     for (const auto& e : extra) out << ',' << e << "_before," << e << "_drop";
     out << '\n';
-    const auto cell = [](bool have, double v) { return have ? fmt::format("{}", v) : std::string(); };
     for (std::size_t i = 0; i < events.size(); ++i) {
-      const Avalanche& ev = events[i];
-      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", ev.start_time, ev.end_time, ev.start_strain,
-                         ev.duration, ev.released_energy, ev.peak, ev.end_strain,
-                         cell(have_standard[ch_stress], ev.extra_drop[ch_stress]),
-                         cell(have_standard[ch_stored], ev.extra_drop[ch_stored]),
-                         cell(have_standard[ch_sliding], ev.extra_before[ch_sliding]), ev.n_samples, ev.size,
-                         ev.n_runs, ev.truncated ? 1 : 0);
+      const auto values = experiment::row(columns, experiment::EventRecord{events[i], transient_strain});
+      for (std::size_t c = 0; c < columns.size(); ++c) {
+        const auto ch = channel_of(columns[c].name);
+        out << (c ? "," : "") << (ch && !have[*ch] ? std::string() : fmt::format("{}", values[c]));
+      }
+      out << ',' << (events[i].truncated ? 1 : 0);
       for (std::size_t c = 0; c < extra.size(); ++c)
         out << fmt::format(",{},{}", user[i].extra_before[c], user[i].extra_drop[c]);
       out << '\n';
@@ -82,13 +94,14 @@ void run(const AvalancheArgs& a, const Output& out) {
   const std::vector<double>* strain = has_column(table, a.strain_column) ? &table.column(a.strain_column) : nullptr;
   if (a.start_strain && strain == nullptr)
     throw InputError(fmt::format("{}: --start-strain needs the strain column '{}'", table.source, a.strain_column));
-  std::array<const std::vector<double>*, 3> standard{};
-  std::array<bool, 3> have_standard{};
+  std::array<const std::vector<double>*, max_extra_channels> standard{};
+  std::array<bool, max_extra_channels> have_standard{};
   for (std::size_t c = 0; c < standard_channels.size(); ++c)
-    if (has_column(table, standard_channels[c])) {
+    if (*standard_channels[c] != '\0' && has_column(table, standard_channels[c])) {
       standard[c] = &table.column(standard_channels[c]);
       have_standard[c] = true;
     }
+  have_standard[experiment::channel_stiffness] = have_standard[experiment::channel_stress] && strain != nullptr;
   std::vector<const std::vector<double>*> extra;
   for (const auto& name : a.extra) extra.push_back(&table.column(name));
 
@@ -96,7 +109,10 @@ void run(const AvalancheArgs& a, const Output& out) {
   double threshold = a.threshold.value_or(0.0);
   std::optional<double> start_strain = a.start_strain;
   double k0 = std::numeric_limits<double>::quiet_NaN();
-  if (a.threshold_factor) {
+  const bool baseline = a.baseline_window.has_value();
+  if (baseline && !a.threshold_factor)
+    throw InputError("--baseline-window needs --threshold-factor F (the threshold is F times the running baseline)");
+  if (a.threshold_factor && !baseline) {
     const auto& k0s = table.column(a.k0_column);
     k0 = k0s.back();
     if (!(k0 > 0.0))
@@ -113,6 +129,7 @@ void run(const AvalancheArgs& a, const Output& out) {
   }
   std::vector<AvalancheSample> series, user_series;
   series.reserve(k.size());
+  TrailingSlope stiffness(a.stiffness_window);
   for (std::size_t j = 0; j < k.size(); ++j) {
     if (j > 0 && !(time[j] > time[j - 1]))
       throw InputError(fmt::format("{}:{}: column '{}' must increase, found {} after {}", table.source, table.lines[j],
@@ -123,6 +140,10 @@ void run(const AvalancheArgs& a, const Output& out) {
     s.strain = strain ? (*strain)[j] : 0.0;
     s.k = k[j];
     for (std::size_t c = 0; c < standard.size(); ++c) s.extra[c] = standard[c] ? (*standard[c])[j] : 0.0;
+    if (have_standard[experiment::channel_stiffness]) {
+      stiffness.push(s.strain, s.extra[experiment::channel_stress]);
+      s.extra[experiment::channel_stiffness] = stiffness.slope();
+    }
     series.push_back(s);
     if (!extra.empty()) {
       for (std::size_t c = 0; c < extra.size(); ++c) s.extra[c] = (*extra[c])[j];
@@ -146,7 +167,12 @@ void run(const AvalancheArgs& a, const Output& out) {
     j["sweep"] = rows;
   }
   if (a.threshold || a.threshold_factor) {
-    const AvalancheOptions options{threshold, a.min_gap, a.shear_rate};
+    AvalancheOptions options{.threshold = threshold, .min_gap = a.min_gap, .shear_rate = a.shear_rate};
+    if (a.threshold_factor) options.threshold_factor = *a.threshold_factor;
+    if (baseline) {
+      options.baseline_window = *a.baseline_window;
+      options.baseline_quantile = a.baseline_quantile;
+    }
     const auto events = detect_avalanches(series, options);
     std::vector<double> energy;
     std::size_t truncated = 0;
@@ -156,10 +182,16 @@ void run(const AvalancheArgs& a, const Output& out) {
       if (!ev.truncated && ev.released_energy > 0.0) energy.push_back(ev.released_energy);
       total += ev.released_energy;
     }
-    j["threshold"] = threshold;
-    if (a.threshold_factor) {
+    if (baseline) {
+      j["baseline_window"] = *a.baseline_window;
+      j["baseline_quantile"] = a.baseline_quantile;
       j["threshold_factor"] = *a.threshold_factor;
-      j["k0"] = k0;
+    } else {
+      j["threshold"] = threshold;
+      if (a.threshold_factor) {
+        j["threshold_factor"] = *a.threshold_factor;
+        j["k0"] = k0;
+      }
     }
     if (start_strain) j["start_strain"] = *start_strain;
     j["n_samples"] = series.size();
@@ -176,7 +208,7 @@ void run(const AvalancheArgs& a, const Output& out) {
     }
     if (!a.events.empty()) {
       const auto user = extra.empty() ? std::vector<Avalanche>{} : detect_avalanches(user_series, options);
-      write_events(a.events, events, user, have_standard, a.extra);
+      write_events(a.events, events, user, have_standard, a.extra, a.transient_strain);
     }
   }
   out.print(j);
@@ -191,7 +223,7 @@ void run(const AvalancheArgs& a, const Output& out) {
       sub.add_option("--column", a->column, "Signal column K")->capture_default_str();
       sub.add_option("--time-column", a->time_column, "Time column")->capture_default_str();
       sub.add_option("--strain-column", a->strain_column, "Strain column (optional in the file)")->capture_default_str();
-      sub.add_option("--extra", a->extra, "Pass-through column: value before each event and its drop (repeatable, up to 4)");
+      sub.add_option("--extra", a->extra, "Pass-through column: value before each event and its drop (repeatable, up to 6)");
       auto* absolute = sub.add_option("--threshold", a->threshold, "Absolute threshold on K (a sample is active when K > it)")
                            ->check(finite_number());
       sub.add_option("--threshold-factor", a->threshold_factor,
@@ -200,6 +232,22 @@ void run(const AvalancheArgs& a, const Output& out) {
           ->check(finite_positive())
           ->excludes(absolute);
       sub.add_option("--k0-column", a->k0_column, "K0 column for --threshold-factor")->capture_default_str();
+      sub.add_option("--baseline-window", a->baseline_window,
+                     "With --threshold-factor F: the threshold is F times the running baseline K0(t), the given quantile "
+                     "of K over this trailing time window (s), as gouge-shear's events.k0_method = \"baseline\"")
+          ->check(finite_positive());
+      sub.add_option("--baseline-quantile", a->baseline_quantile, "Quantile of the running baseline, in (0, 1)")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 1.0))
+          ->check(finite_positive());
+      sub.add_option("--stiffness-window", a->stiffness_window,
+                     "Strain interval of the stiffness dtau/dgamma before each event (events.stiffness_window)")
+          ->capture_default_str()
+          ->check(finite_positive());
+      sub.add_option("--transient-strain", a->transient_strain,
+                     "Events starting below this strain get steady = 0 (events.transient_strain)")
+          ->capture_default_str()
+          ->check(finite_non_negative());
       sub.add_option("--start-strain", a->start_strain, "Ignore samples at strain below this")->check(finite_number());
       sub.add_option("--min-gap", a->min_gap, "Merge runs separated by a quiet time shorter than this")->check(finite_non_negative());
       sub.add_option("--shear-rate", a->shear_rate, "Shear rate in E_r = sum K shear_rate dt")

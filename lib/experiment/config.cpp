@@ -382,8 +382,10 @@ const std::vector<Field>& base_schema() {
           [](auto& c) -> auto& { return c.output.vtk_encoding; }),
 
       choice(
-          "events.k0_method", "K0 from the measured steady velocity \"profile\" or the \"affine\" one",
-          Names<K0Method, 2>{{{"profile", K0Method::profile}, {"affine", K0Method::affine}}},
+          "events.k0_method",
+          "K0: the run's quiet \"baseline\" (running quantile of K), or fixed at events.k0_window from the "
+          "measured mean velocity \"profile\" or the \"affine\" one",
+          Names<K0Method, 3>{{{"baseline", K0Method::baseline}, {"profile", K0Method::profile}, {"affine", K0Method::affine}}},
           [](auto& c) -> auto& { return c.events.k0_method; }),
       number(
           "events.threshold_factor", "-", "an avalanche is K > threshold_factor * K0", positive,
@@ -392,11 +394,23 @@ const std::vector<Field>& base_schema() {
           "events.min_quiet_gap", "s", "runs above threshold separated by less than this merge", non_negative,
           [](auto& c) -> auto& { return c.events.min_quiet_gap; }),
       number(
-          "events.k0_window", "-", "strain over which the velocity profile is averaged for K0", positive,
-          [](auto& c) -> auto& { return c.events.k0_window; }),
+          "events.baseline_window", "s", "\"baseline\": K0 is a quantile of K over this trailing time window", positive,
+          [](auto& c) -> auto& { return c.events.baseline_window; }),
+      number(
+          "events.baseline_quantile", "-", "\"baseline\": that quantile, in (0, 1)",
+          Range{0.0, true, 1.0, true, "a quantile"}, [](auto& c) -> auto& { return c.events.baseline_quantile; }),
+      number(
+          "events.k0_window", "-", "\"profile\"/\"affine\": strain over which the velocity profile is averaged for K0",
+          positive, [](auto& c) -> auto& { return c.events.k0_window; }),
       integer(
           "events.profile_bins", "-", "y bins of the velocity profile (0 = one per lattice row)", 0, max_int,
           [](auto& c) -> auto& { return c.events.profile_bins; }),
+      number(
+          "events.stiffness_window", "-", "strain interval of the stiffness dtau/dgamma before each event", positive,
+          [](auto& c) -> auto& { return c.events.stiffness_window; }),
+      number(
+          "events.transient_strain", "-", "events starting below this strain are flagged steady = 0 (loading transient)",
+          non_negative, [](auto& c) -> auto& { return c.events.transient_strain; }),
   };
   return fields;
 }

@@ -1,6 +1,7 @@
 #include <gouge/stats/avalanche.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace gouge::stats {
@@ -16,8 +17,17 @@ void close_event(Avalanche& e, const AvalancheSample& end, const std::array<doub
   for (std::size_t c = 0; c < max_extra_channels; ++c) e.extra_drop[c] = e.extra_before[c] - extra_end[c];
 }
 
-void open_event(Avalanche& e, const AvalancheSample& first, const AvalancheSample& before) {
+bool uses_baseline(const AvalancheOptions& o) noexcept { return o.baseline_window > 0.0; }
+
+/// K0 reported for a fixed threshold.
+double fixed_k0(const AvalancheOptions& o) noexcept {
+  return o.threshold_factor > 0.0 ? o.threshold / o.threshold_factor : o.threshold;
+}
+
+void open_event(Avalanche& e, const AvalancheSample& first, const AvalancheSample& before, double k0, double threshold) {
   e = Avalanche{};
+  e.k0 = k0;
+  e.threshold = threshold;
   e.start_time = first.time;
   e.start_strain = first.strain;
   e.peak = first.k;
@@ -27,25 +37,35 @@ void open_event(Avalanche& e, const AvalancheSample& first, const AvalancheSampl
 
 }  // namespace
 
+double AvalancheDetector::k0() const noexcept {
+  return uses_baseline(options) ? (baseline.ready() ? baseline.value() : 0.0) : fixed_k0(options);
+}
+
+double AvalancheDetector::threshold() const noexcept {
+  if (!uses_baseline(options)) return options.threshold;
+  return baseline.ready() ? options.threshold_factor * baseline.value() : std::numeric_limits<double>::infinity();
+}
+
 bool AvalancheDetector::push(const AvalancheSample& sample, Avalanche& out) noexcept {
+  const double thr = threshold();
   // The previous sample's weight is known now.
   if (have_previous) {
     const double w = sample.time - previous.time;
     if (phase == Phase::active) {
       event.released_energy += previous.k * w;  // γ̇ is applied when the event closes
-      event.size += (previous.k - options.threshold) * w;
+      event.size += (previous.k - previous_threshold) * w;
       ++event.n_samples;
     } else if (phase == Phase::pending) {
       gap_energy += previous.k * w;
       ++gap_samples;
     }
   }
-  const bool active = sample.k > options.threshold;
+  const bool active = sample.k > thr;
   bool emitted = false;
   switch (phase) {
     case Phase::idle:
       if (active) {
-        open_event(event, sample, have_previous ? previous : sample);
+        open_event(event, sample, have_previous ? previous : sample, k0(), thr);
         phase = Phase::active;
       }
       break;
@@ -81,14 +101,16 @@ bool AvalancheDetector::push(const AvalancheSample& sample, Avalanche& out) noex
         emitted = true;
         phase = Phase::idle;
         if (active) {
-          open_event(event, sample, previous);
+          open_event(event, sample, previous, k0(), thr);
           phase = Phase::active;
         }
       }
       break;
   }
   previous = sample;
+  previous_threshold = thr;
   have_previous = true;
+  if (uses_baseline(options)) baseline.push(sample.time, sample.k);
   return emitted;
 }
 
@@ -118,14 +140,25 @@ std::vector<Avalanche> detect_avalanches(std::span<const AvalancheSample> series
   struct Run {
     std::size_t a, e;  // first active sample, first inactive sample after (n if none)
   };
+  // The thresholds T_j and K0_j: the baseline of the samples before j (same RunningQuantile as
+  // the streaming detector), or the fixed threshold.
+  std::vector<double> thr(n, options.threshold), k0(n, fixed_k0(options));
+  if (uses_baseline(options)) {
+    RunningQuantile baseline(options.baseline_window, options.baseline_quantile);
+    for (std::size_t j = 0; j < n; ++j) {
+      k0[j] = baseline.ready() ? baseline.value() : 0.0;
+      thr[j] = baseline.ready() ? options.threshold_factor * baseline.value() : std::numeric_limits<double>::infinity();
+      baseline.push(series[j].time, series[j].k);
+    }
+  }
   std::vector<Run> runs;
   for (std::size_t j = 0; j < n;) {
-    if (!(series[j].k > options.threshold)) {
+    if (!(series[j].k > thr[j])) {
       ++j;
       continue;
     }
     std::size_t e = j;
-    while (e < n && series[e].k > options.threshold) ++e;
+    while (e < n && series[e].k > thr[e]) ++e;
     runs.push_back({j, e});
     j = e;
   }
@@ -134,7 +167,7 @@ std::vector<Avalanche> detect_avalanches(std::span<const AvalancheSample> series
   for (std::size_t r = 0; r < runs.size();) {
     Avalanche ev;
     const std::size_t a = runs[r].a;
-    open_event(ev, series[a], series[a == 0 ? 0 : a - 1]);
+    open_event(ev, series[a], series[a == 0 ? 0 : a - 1], k0[a], thr[a]);
     ev.n_runs = 0;
     std::size_t e = a;
     for (;;) {
@@ -143,7 +176,7 @@ std::vector<Avalanche> detect_avalanches(std::span<const AvalancheSample> series
       const std::size_t stop = run.e == n ? n - 1 : run.e;  // a truncated run's last sample has no weight
       for (std::size_t j = run.a; j < stop; ++j) {
         ev.released_energy += series[j].k * weight(j);
-        ev.size += (series[j].k - options.threshold) * weight(j);
+        ev.size += (series[j].k - thr[j]) * weight(j);
         ++ev.n_samples;
       }
       for (std::size_t j = run.a; j < run.e; ++j) ev.peak = std::max(ev.peak, series[j].k);
@@ -178,7 +211,7 @@ std::vector<ThresholdSweepPoint> sweep_thresholds(std::span<const AvalancheSampl
       p.min_gap = gap;
       energy.clear();
       duration.clear();
-      for (const auto& ev : detect_avalanches(series, {k0, gap, shear_rate})) {
+      for (const auto& ev : detect_avalanches(series, {.threshold = k0, .min_gap = gap, .shear_rate = shear_rate})) {
         if (ev.truncated || !(ev.released_energy > 0.0) || !(ev.duration > 0.0)) continue;
         energy.push_back(ev.released_energy);
         duration.push_back(ev.duration);

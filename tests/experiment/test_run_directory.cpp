@@ -141,7 +141,7 @@ TEST_CASE("each column reads its own value: name, value and unit in one row", "[
   o.shear_stress = 16;
   o.contacts = 19;
   o.kinetic_translational = 22;
-  const auto values = row(timeseries_columns, TimeseriesRecord{o, 4.0});
+  const auto values = row(timeseries_columns, TimeseriesRecord{o, 4.0, 8.0, 30.0});
   const auto value_of = [&](std::string_view name) {
     for (std::size_t k = 0; k < timeseries_columns.size(); ++k)
       if (timeseries_columns[k].name == name) return values[k];
@@ -156,16 +156,34 @@ TEST_CASE("each column reads its own value: name, value and unit in one row", "[
   CHECK(value_of("shear_stress") == 16);
   CHECK(value_of("contacts") == 19);
   CHECK(value_of("translational_energy") == 22);
+  CHECK(value_of("threshold") == 8);
+  CHECK(value_of("kinetic_energy_max") == 30);
   gouge::stats::Avalanche a;
   a.start_time = 1;
+  a.start_strain = 0.25;
   a.released_energy = 5;
   a.extra_drop[channel_stress] = 8;
+  a.extra_before[channel_stiffness] = 17;
+  a.extra_before[channel_friction] = 0.4;
   a.n_runs = 13;
-  const auto e = row(event_columns, a);
-  CHECK(e[0] == 1);
-  CHECK(e[4] == 5);
-  CHECK(e[7] == 8);
-  CHECK(e[12] == 13);
+  a.k0 = 2e-4;
+  const auto event_value = [&](const EventRecord& r, std::string_view name) {
+    const auto e = row(event_columns, r);
+    for (std::size_t k = 0; k < event_columns.size(); ++k)
+      if (event_columns[k].name == name) return e[k];
+    FAIL("no column " << name);
+    return 0.0;
+  };
+  const EventRecord steady{a, 0.2}, loading{a, 0.3};
+  CHECK(event_value(steady, "start_time") == 1);
+  CHECK(event_value(steady, "released_energy") == 5);
+  CHECK(event_value(steady, "stress_drop") == 8);
+  CHECK(event_value(steady, "runs") == 13);
+  CHECK(event_value(steady, "stiffness") == 17);
+  CHECK(event_value(steady, "friction_ratio_before") == 0.4);
+  CHECK(event_value(steady, "k0") == 2e-4);
+  CHECK(event_value(steady, "steady") == 1);
+  CHECK(event_value(loading, "steady") == 0);
   CHECK(csv_columns(event_columns)[7].unit == "N/m^2");
 }
 

@@ -91,7 +91,9 @@ Table read_table(const fs::path& p) {
 TEST_CASE("gouge-shear: a short run writes every output, consistent with the batch detector") {
   const fs::path dir = work / "short";
   fs::remove_all(dir);
-  const Run r = run(small + " --steps 8000 --out " + dir.string());
+  // a row every step, so that the batch detector sees the samples the streaming one saw
+  const Run r = run(small + " --set output.timeseries_every=1 --set events.baseline_window=2 --set events.baseline_quantile=0.3 "
+                            "--steps 8000 --out " + dir.string());
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());  // no progress line when stderr is not a terminal
@@ -109,12 +111,12 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
                         "sliding_fraction", "rotational_energy", "shear_force_top", "shear_force_bottom",
                         "normal_force_top", "normal_force_bottom", "shear_stress", "coordination"})
     CHECK_NOTHROW(ts.column(c));
-  REQUIRE(ts.rows.size() == 8000 / 20);
+  REQUIRE(ts.rows.size() == 8000);
   const std::size_t t = ts.column("time"), g = ts.column("strain"), k = ts.column("kinetic_energy"),
                     k0 = ts.column("k0"), kr = ts.column("rotational_energy"), fn = ts.column("normal_force");
   for (std::size_t i = 0; i < ts.rows.size(); ++i) {
     const auto& row = ts.rows[i];
-    CHECK(row[t] == Approx(0.005 * 20.0 * static_cast<double>(i + 1)).epsilon(1e-12));
+    CHECK(row[t] == Approx(0.005 * static_cast<double>(i + 1)).epsilon(1e-12));
     CHECK(row[g] == Approx(1.25e-3 * row[t]).epsilon(1e-9));  // γ = γ̇ t with the walls at ±γ̇h/2
     CHECK(row[k] >= row[kr]);
     CHECK(row[kr] >= 0.0);
@@ -134,18 +136,22 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
   const double threshold = summary["threshold"].get<double>();
   CHECK(threshold == Approx(1.1 * k0_value).epsilon(1e-15));
 
-  // events.csv = the batch detector run on the written K series after the transient
+  // events.csv = the batch detector, with the same running baseline, on the written K series
   const Table ev = read_table(dir / "events.csv");
   for (const char* c : {"start_time", "end_time", "start_strain", "duration", "released_energy", "peak_kinetic_energy"})
     CHECK_NOTHROW(ev.column(c));
   CHECK(summary["n_events"] == ev.rows.size());
   std::vector<gouge::stats::AvalancheSample> series;
-  for (const auto& row : ts.rows) {
-    if (row[g] < 0.01) continue;
-    CHECK(row[k0] == k0_value);
-    series.push_back({row[t], row[g], row[k], {}});
+  for (const auto& row : ts.rows) series.push_back({row[t], row[g], row[k], {}});
+  CHECK(ts.rows.back()[k0] == k0_value);
+  const auto batch = gouge::stats::detect_avalanches(
+      series, {.min_gap = 0.5, .shear_rate = 1.25e-3, .baseline_window = 2, .baseline_quantile = 0.3, .threshold_factor = 1.1});
+  const std::size_t thr = ts.column("threshold");
+  for (std::size_t i = 0; i < ts.rows.size(); ++i) {
+    // no threshold during the warm-up (the first 2 s), then 1.1 K0 of the baseline in force
+    if (ts.rows[i][t] < 1.99) CHECK(ts.rows[i][thr] == 0.0);
+    if (ts.rows[i][t] > 2.01) CHECK(ts.rows[i][thr] == Approx(1.1 * ts.rows[i][k0]).epsilon(1e-15));
   }
-  const auto batch = gouge::stats::detect_avalanches(series, {.threshold = threshold, .min_gap = 0.5, .shear_rate = 1.25e-3});
   std::size_t complete = 0;
   for (const auto& a : batch) complete += a.truncated ? 0 : 1;
   REQUIRE(complete == ev.rows.size());

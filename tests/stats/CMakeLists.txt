@@ -3,6 +3,7 @@
 gouge_add_test(stats_table SOURCES test_table.cpp LIBS gouge::stats)
 gouge_add_test(stats_powerlaw SOURCES test_powerlaw.cpp LIBS gouge::stats)
 gouge_add_test(stats_avalanche SOURCES test_avalanche.cpp LIBS gouge::stats)
+gouge_add_test(stats_running SOURCES test_running.cpp LIBS gouge::stats)
 if(TARGET gouge-stats)
   # Program tests run the built gouge-stats; the path comes in as GOUGE_STATS_PROGRAM.
   find_package(nlohmann_json REQUIRED)

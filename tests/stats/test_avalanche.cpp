@@ -45,7 +45,8 @@ bool same(const gs::Avalanche& a, const gs::Avalanche& b) {
   return a.start_time == b.start_time && a.end_time == b.end_time && a.start_strain == b.start_strain &&
          a.end_strain == b.end_strain && a.duration == b.duration && a.released_energy == b.released_energy &&
          a.size == b.size && a.peak == b.peak && a.n_samples == b.n_samples && a.n_runs == b.n_runs &&
-         a.truncated == b.truncated && a.extra_before == b.extra_before && a.extra_drop == b.extra_drop;
+         a.truncated == b.truncated && a.extra_before == b.extra_before && a.extra_drop == b.extra_drop &&
+         a.k0 == b.k0 && a.threshold == b.threshold;
 }
 }  // namespace
 
@@ -132,6 +133,66 @@ TEST_CASE("avalanches: batch and streaming (with a checkpoint) are bit-identical
       // Merging only ever reduces the count; durations add up to the time above threshold or more.
       if (gap > 0.0) CHECK(batch.size() <= gs::detect_avalanches(s, {k0, 0.0, 0.7}).size());
     }
+}
+
+TEST_CASE("avalanches: with the running baseline, batch and streaming (with a checkpoint) are bit-identical") {
+  gs::Rng rng = gs::stream_rng(23, 0);
+  std::vector<gs::AvalancheSample> s(40000);
+  double t = 0.0, k = 0.0;
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    t += 0.005 * (0.5 + gs::uniform01(rng));
+    const double floor = t < 60 ? 0.01 : 0.05;  // the quiet level steps up at t = 60 s
+    k = 0.95 * k + (gs::uniform01(rng) < 0.003 ? gs::pareto(rng, 0.1, 1.5) : 0.0) + floor * (0.9 + 0.2 * gs::uniform01(rng));
+    s[j] = {t, 1e-3 * t, k, {std::sin(t), static_cast<double>(j), k * k, -k, 2 * k, 3 * k}};
+  }
+  for (const double gap : {0.0, 0.05, 0.5}) {
+    INFO("gap " << gap);
+    const gs::AvalancheOptions o{.min_gap = gap, .shear_rate = 0.7, .baseline_window = 10.0, .threshold_factor = 3.0};
+    const auto batch = gs::detect_avalanches(s, o);
+    const auto streamed = stream(s, o, 12345);
+    REQUIRE(batch.size() == streamed.size());
+    REQUIRE(batch.size() > 10);
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < batch.size(); ++i) mismatches += same(batch[i], streamed[i]) ? 0U : 1U;
+    CHECK(mismatches == 0);
+    // nothing during the warm-up; each event's threshold is 3 K0 of its baseline; the baseline
+    // follows the quiet level across its step (no event lasts from the step to the end)
+    CHECK(batch.front().start_time >= 10.0);
+    for (const auto& e : batch) {
+      CHECK(e.threshold == 3.0 * e.k0);
+      CHECK(e.duration < 20.0);
+      if (e.start_time > 80.0) CHECK(e.k0 > 0.8);  // the AR(1) quiet level floor/(1 − 0.95): 0.2, then 1
+      if (e.start_time < 55.0) CHECK(e.k0 < 0.3);
+    }
+    CHECK(!batch.back().truncated);
+  }
+}
+
+TEST_CASE("avalanches: a fixed threshold never closes on a risen baseline, the running one does") {
+  // K quiet at 1, steps to a quiet 10 at t = 100 s, with bursts of 100 every 20 s.
+  std::vector<gs::AvalancheSample> s;
+  for (int j = 0; j < 4000; ++j) {
+    const double t = 0.1 * j;
+    const bool burst = std::fmod(t, 20.0) >= 10.0 && std::fmod(t, 20.0) < 11.0;
+    s.push_back({t, 0.0, burst ? 100.0 : (t < 100 ? 1.0 : 10.0), {}});
+  }
+  const auto fixed = gs::detect_avalanches(s, {.threshold = 3.0});
+  REQUIRE(!fixed.empty());
+  CHECK(fixed.back().truncated);  // one endless event from t = 100 s on
+  const auto running = gs::detect_avalanches(s, {.baseline_window = 50.0, .threshold_factor = 3.0});
+  // after the warm-up (t ≥ 50) the bursts at 50, 70, 90 and, once the window has forgotten the
+  // step (the median of the last 50 s is 10 from t = 125 s on), at 130, 150, ..., 390 s
+  std::size_t after_step = 0;
+  for (const auto& e : running) {
+    CHECK(!e.truncated);
+    if (e.start_time > 125) {
+      ++after_step;
+      CHECK(e.duration == Approx(1.0).margin(1e-9));
+      CHECK(e.k0 == 10.0);
+    }
+  }
+  CHECK(after_step == 14);
+  CHECK(running.front().start_time == Approx(50.0).margin(1e-9));
 }
 
 TEST_CASE("avalanches: threshold sweep recovers the exponent of burst energies") {

@@ -219,7 +219,9 @@ TEST_CASE("gouge-stats avalanches: events of a time series") {
   const std::string table = slurp(events);
   // gouge-shear's events.csv columns, in its order, then truncated and the --extra pairs.
   CHECK(table.rfind("start_time,end_time,start_strain,duration,released_energy,peak_kinetic_energy,end_strain,"
-                    "stress_drop,stored_energy_drop,sliding_fraction_before,samples,size,runs,truncated,"
+                    "stress_drop,stored_energy_drop,sliding_fraction_before,samples,size,runs,k0,threshold,stiffness,"
+                    "shear_stress_before,friction_ratio_before,friction_ratio_drop,stored_energy_before,"
+                    "sliding_fraction_drop,steady,truncated,"
                     "shear_force_before,shear_force_drop\n", 0) == 0);
   CHECK(std::count(table.begin(), table.end(), '\n') == 4);
   const auto merged = run("avalanches '" + file.string() + "' --threshold 1 --min-gap 1.01 --json");
@@ -275,13 +277,28 @@ TEST_CASE("gouge-stats avalanches: threshold as a factor of K0 and gouge-shear's
   // The same as an absolute threshold with the same start.
   r = run("avalanches '" + file.string() + "' --threshold 4 --start-strain 0.05 --events '" + by_value.string() + "' --json");
   REQUIRE(r.status == 0);
-  CHECK(slurp(by_factor) == slurp(by_value));
   const auto rows = csv_rows(slurp(by_factor));
   REQUIRE(rows.size() == 9);
-  const std::vector<std::string> header = {"start_time", "end_time", "start_strain", "duration", "released_energy",
-                                           "peak_kinetic_energy", "end_strain", "stress_drop", "stored_energy_drop",
-                                           "sliding_fraction_before", "samples", "size", "runs", "truncated"};
+  const std::vector<std::string> header = {
+      "start_time", "end_time", "start_strain", "duration", "released_energy", "peak_kinetic_energy", "end_strain",
+      "stress_drop", "stored_energy_drop", "sliding_fraction_before", "samples", "size", "runs", "k0", "threshold",
+      "stiffness", "shear_stress_before", "friction_ratio_before", "friction_ratio_drop", "stored_energy_before",
+      "sliding_fraction_drop", "steady", "truncated"};
   CHECK(rows[0] == header);
+  // The same events: only K0 differs (K0 = 2 with the factor 2; a bare threshold of 4 is its own K0).
+  const auto value_rows = csv_rows(slurp(by_value));
+  REQUIRE(value_rows.size() == rows.size());
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      INFO("row " << i << " column " << header[c]);
+      if (header[c] == "k0") {
+        CHECK(std::stod(rows[i][c]) == 2.0);
+        CHECK(std::stod(value_rows[i][c]) == 4.0);
+      } else {
+        CHECK(rows[i][c] == value_rows[i][c]);
+      }
+    }
+  }
   // First event: samples 52..55 active, ends at 56. τ(51) = 151, τ(56) = 156 − 25 = 131: drop 20.
   const auto& e = rows[1];
   CHECK(std::stod(e[0]) == 26.0);

@@ -29,17 +29,31 @@ struct Column {
   double (*value)(const Record&) noexcept;  ///< the value of this column for a record
 };
 
-/// What one row of timeseries.csv is made from: the observables of a step and the K0 in force.
+/// What one row of timeseries.csv is made from: the observables of a step and the detector's levels.
 struct TimeseriesRecord {
   const Observables& o;  ///< the global observables (sim/observables.hpp)
-  double k0;             ///< K0 (J/m): the fixed value once detecting, the running estimate before
+  double k0;             ///< K0 (J/m) in force (the running baseline, or the profile's K0)
+  double threshold;      ///< the detector's threshold (J/m); 0 before detection starts
+  double kinetic_max;    ///< largest K over the steps since the previous row (J/m)
+};
+
+/// What one row of events.csv is made from.
+struct EventRecord {
+  const stats::Avalanche& a;  ///< the detected event
+  double transient_strain;    ///< events.transient_strain
 };
 
 /// Channels carried through the avalanche detector (stats::AvalancheSample::extra).
-enum Channel : std::size_t { channel_stress = 0, channel_stored = 1, channel_sliding = 2 };
+enum Channel : std::size_t {
+  channel_stress = 0,     ///< shear stress τ
+  channel_stored = 1,     ///< stored energy E_s
+  channel_sliding = 2,    ///< sliding fraction n_s
+  channel_stiffness = 3,  ///< Δτ/Δγ over events.stiffness_window
+  channel_friction = 4,   ///< F_s/F_n
+};
 
 /// The columns of timeseries.csv (the names DESIGN.md §2 promises first).
-inline constexpr std::array<Column<TimeseriesRecord>, 22> timeseries_columns{{
+inline constexpr std::array<Column<TimeseriesRecord>, 24> timeseries_columns{{
     {"time", "s", "simulated time t", [](const TimeseriesRecord& r) noexcept { return r.o.time; }},
     {"strain", "-", "shear strain gamma = D_x / h", [](const TimeseriesRecord& r) noexcept { return r.o.strain; }},
     {"kinetic_energy", "J/m", "kinetic energy K of the bulk particles (translation + rotation)",
@@ -79,32 +93,54 @@ inline constexpr std::array<Column<TimeseriesRecord>, 22> timeseries_columns{{
      [](const TimeseriesRecord& r) noexcept { return r.o.k0_profile; }},
     {"translational_energy", "J/m", "translational part of K",
      [](const TimeseriesRecord& r) noexcept { return r.o.kinetic_translational; }},
+    {"threshold", "J/m", "avalanche threshold threshold_factor * K0 (0 before detection starts)",
+     [](const TimeseriesRecord& r) noexcept { return r.threshold; }},
+    {"kinetic_energy_max", "J/m", "largest K over the steps since the previous row (the detector sees every step)",
+     [](const TimeseriesRecord& r) noexcept { return r.kinetic_max; }},
 }};
 
 /// The columns of events.csv, one row per avalanche (the names DESIGN.md §2 promises first).
-inline constexpr std::array<Column<stats::Avalanche>, 13> event_columns{{
+/// "Before" values are those of the step before the start; drops are before minus at the end.
+inline constexpr std::array<Column<EventRecord>, 22> event_columns{{
     {"start_time", "s", "time when K rose above the threshold",
-     [](const stats::Avalanche& a) noexcept { return a.start_time; }},
+     [](const EventRecord& r) noexcept { return r.a.start_time; }},
     {"end_time", "s", "time when K fell back below it (after merging short gaps)",
-     [](const stats::Avalanche& a) noexcept { return a.end_time; }},
-    {"start_strain", "-", "strain at start_time", [](const stats::Avalanche& a) noexcept { return a.start_strain; }},
-    {"duration", "s", "end_time - start_time", [](const stats::Avalanche& a) noexcept { return a.duration; }},
-    {"released_energy", "J/m", "E_r = sum of K shear_rate dt over the samples of the event",
-     [](const stats::Avalanche& a) noexcept { return a.released_energy; }},
+     [](const EventRecord& r) noexcept { return r.a.end_time; }},
+    {"start_strain", "-", "strain at start_time", [](const EventRecord& r) noexcept { return r.a.start_strain; }},
+    {"duration", "s", "end_time - start_time", [](const EventRecord& r) noexcept { return r.a.duration; }},
+    {"released_energy", "J/m", "E_r = sum of K shear_rate dt over the steps of the event",
+     [](const EventRecord& r) noexcept { return r.a.released_energy; }},
     {"peak_kinetic_energy", "J/m", "largest K during the event",
-     [](const stats::Avalanche& a) noexcept { return a.peak; }},
-    {"end_strain", "-", "strain at end_time", [](const stats::Avalanche& a) noexcept { return a.end_strain; }},
-    {"stress_drop", "N/m^2", "shear stress at start minus at end",
-     [](const stats::Avalanche& a) noexcept { return a.extra_drop[channel_stress]; }},
-    {"stored_energy_drop", "J/m", "E_s at start minus at end",
-     [](const stats::Avalanche& a) noexcept { return a.extra_drop[channel_stored]; }},
-    {"sliding_fraction_before", "-", "n_s on the sample before the start",
-     [](const stats::Avalanche& a) noexcept { return a.extra_before[channel_sliding]; }},
-    {"samples", "-", "number of time-series samples in the event",
-     [](const stats::Avalanche& a) noexcept { return static_cast<double>(a.n_samples); }},
-    {"size", "J s/m", "integral of (K - K0)+ over the event", [](const stats::Avalanche& a) noexcept { return a.size; }},
+     [](const EventRecord& r) noexcept { return r.a.peak; }},
+    {"end_strain", "-", "strain at end_time", [](const EventRecord& r) noexcept { return r.a.end_strain; }},
+    {"stress_drop", "N/m^2", "shear stress before the start minus at the end",
+     [](const EventRecord& r) noexcept { return r.a.extra_drop[channel_stress]; }},
+    {"stored_energy_drop", "J/m", "E_s before the start minus at the end",
+     [](const EventRecord& r) noexcept { return r.a.extra_drop[channel_stored]; }},
+    {"sliding_fraction_before", "-", "n_s before the start",
+     [](const EventRecord& r) noexcept { return r.a.extra_before[channel_sliding]; }},
+    {"samples", "-", "number of steps in the event",
+     [](const EventRecord& r) noexcept { return static_cast<double>(r.a.n_samples); }},
+    {"size", "J s/m", "integral of (K - threshold)+ over the event", [](const EventRecord& r) noexcept { return r.a.size; }},
     {"runs", "-", "runs above the threshold merged into the event",
-     [](const stats::Avalanche& a) noexcept { return static_cast<double>(a.n_runs); }},
+     [](const EventRecord& r) noexcept { return static_cast<double>(r.a.n_runs); }},
+    {"k0", "J/m", "K0 at the start (the running baseline, or the fixed K0)",
+     [](const EventRecord& r) noexcept { return r.a.k0; }},
+    {"threshold", "J/m", "threshold at the start", [](const EventRecord& r) noexcept { return r.a.threshold; }},
+    {"stiffness", "N/m^2", "dtau/dgamma over events.stiffness_window of strain before the start",
+     [](const EventRecord& r) noexcept { return r.a.extra_before[channel_stiffness]; }},
+    {"shear_stress_before", "N/m^2", "shear stress before the start",
+     [](const EventRecord& r) noexcept { return r.a.extra_before[channel_stress]; }},
+    {"friction_ratio_before", "-", "F_s/F_n before the start",
+     [](const EventRecord& r) noexcept { return r.a.extra_before[channel_friction]; }},
+    {"friction_ratio_drop", "-", "F_s/F_n before the start minus at the end",
+     [](const EventRecord& r) noexcept { return r.a.extra_drop[channel_friction]; }},
+    {"stored_energy_before", "J/m", "E_s before the start",
+     [](const EventRecord& r) noexcept { return r.a.extra_before[channel_stored]; }},
+    {"sliding_fraction_drop", "-", "n_s before the start minus at the end",
+     [](const EventRecord& r) noexcept { return r.a.extra_drop[channel_sliding]; }},
+    {"steady", "-", "1 when the event starts at or after events.transient_strain (past the loading transient)",
+     [](const EventRecord& r) noexcept { return r.a.start_strain >= r.transient_strain ? 1.0 : 0.0; }},
 }};
 
 /// A table's columns as io::CsvWriter takes them.

@@ -50,9 +50,10 @@ class ConfigError : public std::runtime_error {
 /// Corrector coefficient c0 of the Gear scheme: 3/16 (the usual one) or 3/20 (Gear's advice for
 /// velocity-dependent forces).
 enum class GearC0 { three_sixteenths, three_twentieths };
-/// Reference level K0 of the avalanche threshold: measured steady velocity profile, or the
-/// affine profile γ̇(y − y_mid).
-enum class K0Method { profile, affine };
+/// Reference level K0 of the avalanche threshold: the run's quiet baseline (a running quantile
+/// of K), or the kinetic energy of the measured steady velocity profile or of the affine profile
+/// γ̇(y − y_mid).
+enum class K0Method { baseline, profile, affine };
 using io::VtkEncoding;  ///< encoding of the VTK XML snapshots (io/vtk.hpp)
 
 /// [run]: time stepping and driving.
@@ -87,15 +88,24 @@ struct OutputConfig {
   friend bool operator==(const OutputConfig&, const OutputConfig&) = default;
 };
 
-/// [events]: avalanche detection on the K stream.
+/// [events]: avalanche detection on the K stream, sampled at every step (docs/shear.md).
 struct EventsConfig {
-  K0Method k0_method = K0Method::profile;  ///< how K0 is obtained
-  /// An avalanche is K > threshold_factor·K0; 2 sits above the baseline of K of the soft
-  /// particles (1.0-1.5 K0, docs/calibration.md).
+  /// How K0 is obtained: the run's own quiet baseline (a running quantile of K, the default),
+  /// or, fixed at strain k0_window, the kinetic energy of the measured mean velocity profile or
+  /// of the affine one.
+  K0Method k0_method = K0Method::baseline;
+  /// An avalanche is K > threshold_factor·K0.
   double threshold_factor = 2.0;
-  double min_quiet_gap = 5.0;  ///< runs above threshold closer than this merge (s)
-  double k0_window = 0.005;    ///< strain over which the velocity profile is averaged
-  int profile_bins = 0;        ///< y bins of the profile; 0 = one per lattice row
+  double min_quiet_gap = 5.0;       ///< runs above threshold closer than this merge (s)
+  double baseline_window = 400.0;   ///< W: the baseline is a quantile of K over the last W (s)
+  double baseline_quantile = 0.5;   ///< q of that quantile
+  double k0_window = 0.005;         ///< "profile"/"affine": strain over which the profile is averaged
+  int profile_bins = 0;             ///< y bins of the profile; 0 = one per lattice row
+  /// Δγ of the stiffness Δτ/Δγ before an event (the paper's interval, 0.0016).
+  double stiffness_window = 0.0016;
+  /// End of the loading transient from the packed start: events that start at a smaller strain
+  /// are flagged steady = 0 in events.csv.
+  double transient_strain = 0.2;
 
   /// Field-wise equality.
   friend bool operator==(const EventsConfig&, const EventsConfig&) = default;

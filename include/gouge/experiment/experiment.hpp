@@ -25,6 +25,7 @@
 #include <gouge/sample/sample.hpp>
 #include <gouge/sim/simulation.hpp>
 #include <gouge/stats/avalanche.hpp>
+#include <gouge/stats/running.hpp>
 
 #include <fmt/core.h>
 
@@ -79,7 +80,7 @@ template <LawSpec Spec>
 namespace detail {
 
 inline constexpr std::string_view checkpoint_kind = "gouge experiment checkpoint";
-inline constexpr std::uint32_t checkpoint_version = 4;
+inline constexpr std::uint32_t checkpoint_version = 5;
 
 /// A pre-event snapshot kept on disk (one of the largest events so far).
 struct KeptEvent {
@@ -90,9 +91,12 @@ struct KeptEvent {
 
 /// Everything of the driver that a checkpoint must restore (besides the simulation).
 struct DriverState {
-  bool detecting = false;              ///< transient over, K0 fixed
-  double k0 = 0;                       ///< K0 (J/m), fixed at the end of the transient
-  stats::AvalancheDetector detector;   ///< streaming detector (trivially copyable)
+  bool profiling = true;               ///< the mean velocity profile is being accumulated
+  bool detecting = false;              ///< the detector is fed (from the start with the baseline K0)
+  double k0 = 0;                       ///< "profile"/"affine": K0 (J/m), fixed at events.k0_window
+  stats::AvalancheDetector detector;   ///< streaming detector, fed every step (trivially copyable)
+  stats::TrailingSlope stiffness;      ///< Δτ/Δγ over the last events.stiffness_window
+  double kinetic_max = 0;              ///< largest K since the last time-series row
   io::CsvPosition timeseries, events;  ///< CSV positions
   std::uint64_t n_events = 0;          ///< rows of events.csv
   std::uint64_t n_samples = 0;         ///< rows of timeseries.csv
@@ -106,8 +110,8 @@ struct DriverState {
 
   template <class Archive>
   void serialize(Archive& ar) {
-    ar(detecting, k0, detector, timeseries, events, n_events, n_samples, coordination_sum, wall_seconds, kept,
-       have_previous, previous, candidate, snapshots);
+    ar(profiling, detecting, k0, detector, stiffness, kinetic_max, timeseries, events, n_events, n_samples, coordination_sum,
+       wall_seconds, kept, have_previous, previous, candidate, snapshots);
   }
 };
 
@@ -173,6 +177,15 @@ class Driver {
     std::filesystem::create_directories(paths_.snapshots, ec);
     if (ec) throw io::IoError(fmt::format("{}: cannot create: {}", paths_.snapshots.string(), ec.message()));
     io::write_file_atomic(paths_.config, to_toml(cfg_));
+    state_.stiffness = stats::TrailingSlope(cfg_.events.stiffness_window);
+    if (cfg_.events.k0_method == K0Method::baseline) {
+      state_.detecting = true;
+      state_.detector = stats::AvalancheDetector({.min_gap = cfg_.events.min_quiet_gap,
+                                                  .shear_rate = cfg_.run.shear_rate,
+                                                  .baseline_window = cfg_.events.baseline_window,
+                                                  .baseline_quantile = cfg_.events.baseline_quantile,
+                                                  .threshold_factor = cfg_.events.threshold_factor});
+    }
     ts_.emplace(io::CsvWriter::create(paths_.timeseries, csv_columns(timeseries_columns)));
     ev_.emplace(io::CsvWriter::create(paths_.events, csv_columns(event_columns)));
     if (cfg_.output.snapshot_every > 0) snapshot();
@@ -225,6 +238,7 @@ class Driver {
         sim_.step();
         const std::uint64_t s = sim_.steps();
         progress.update(s, sim_.strain(), state_.n_events);
+        monitor();
         if (s % out.timeseries_every == 0) record();
         if (out.snapshot_every > 0 && s % out.snapshot_every == 0) snapshot();
         if (out.checkpoint_every > 0 && s % out.checkpoint_every == 0) checkpoint(seconds(), first, false);
@@ -243,40 +257,70 @@ class Driver {
   }
 
   [[nodiscard]] double current_k0(const Observables& o) const noexcept {
-    return cfg_.events.k0_method == K0Method::profile ? o.k0_profile : o.k0_affine;
+    switch (cfg_.events.k0_method) {
+      case K0Method::baseline: return state_.detector.baseline.value();
+      case K0Method::profile: return state_.profiling ? o.k0_profile : state_.k0;
+      case K0Method::affine: return state_.profiling ? o.k0_affine : state_.k0;
+    }
+    return 0.0;
   }
 
-  /// One row of the time series, the K0 transient, and one sample for the detector.
+  /// Every step: one sample for the detector (and the stiffness), independent of the output cadence.
+  void monitor() {
+    const Observables o = sim_.observe_scalars();
+    state_.kinetic_max = std::max(state_.kinetic_max, o.kinetic);
+    state_.stiffness.push(o.strain, o.shear_stress);
+    if (!state_.detecting) return;
+    const auto before = state_.detector.phase;
+    stats::Avalanche done;
+    std::array<double, stats::max_extra_channels> extra{};
+    extra[channel_stress] = o.shear_stress;
+    extra[channel_stored] = o.stored_energy;
+    extra[channel_sliding] = o.sliding_fraction;
+    extra[channel_stiffness] = state_.stiffness.slope();
+    extra[channel_friction] = o.friction_ratio;
+    const bool completed = state_.detector.push({o.time, o.strain, o.kinetic, extra}, done);
+    if (completed) event(done);
+    using Phase = stats::AvalancheDetector::Phase;
+    if (cfg_.output.snapshots_before_events > 0 && state_.detector.phase == Phase::active &&
+        (before == Phase::idle || completed)) {
+      // the state at the last time-series row before the crossing
+      if (state_.have_previous) {
+        state_.candidate = state_.previous;
+      } else {
+        state_.candidate.capture(sim_);
+      }
+    }
+  }
+
+  /// One row of the time series (and, for K0 from a velocity profile, the profile's transient).
   void record() {
     auto o = sim_.observe();
     const auto& ev = cfg_.events;
-    if (!state_.detecting) {
+    if (state_.profiling) {
+      // the mean velocity profile over the first k0_window of strain: K0 of "profile" and
+      // "affine", and the k0_profile column beside the running baseline
       sim_.accumulate_profile();
       o = sim_.observe();
       if (o.strain >= ev.k0_window) {
-        state_.detecting = true;
-        state_.k0 = current_k0(o);
-        state_.detector = stats::AvalancheDetector(
-            {.threshold = ev.threshold_factor * state_.k0, .min_gap = ev.min_quiet_gap, .shear_rate = cfg_.run.shear_rate});
+        state_.profiling = false;
+        if (ev.k0_method != K0Method::baseline) {
+          state_.detecting = true;
+          state_.k0 = ev.k0_method == K0Method::profile ? o.k0_profile : o.k0_affine;
+          state_.detector = stats::AvalancheDetector({.threshold = ev.threshold_factor * state_.k0,
+                                                      .min_gap = ev.min_quiet_gap,
+                                                      .shear_rate = cfg_.run.shear_rate,
+                                                      .threshold_factor = ev.threshold_factor});
+        }
       }
     }
-    const double k0 = state_.detecting ? state_.k0 : current_k0(o);
-    ts_->write_row(row(timeseries_columns, TimeseriesRecord{o, k0}));
+    const double threshold = state_.detecting && state_.detector.warmed_up() ? state_.detector.threshold() : 0.0;
+    ts_->write_row(row(timeseries_columns, TimeseriesRecord{o, current_k0(o), threshold, state_.kinetic_max}));
+    state_.kinetic_max = 0;
     ++state_.n_samples;
     state_.coordination_sum += o.coordination;
-    if (!state_.detecting) return;
-
-    const bool keep_frames = cfg_.output.snapshots_before_events > 0;
-    if (keep_frames) current_.capture(sim_);
-    const auto before = state_.detector.phase;
-    stats::Avalanche done;
-    const bool completed =
-        state_.detector.push({o.time, o.strain, o.kinetic, {o.shear_stress, o.stored_energy, o.sliding_fraction, 0.0}}, done);
-    if (completed) event(done);
-    using Phase = stats::AvalancheDetector::Phase;
-    if (keep_frames && state_.detector.phase == Phase::active && (before == Phase::idle || completed))
-      state_.candidate = state_.have_previous ? state_.previous : current_;
-    if (keep_frames) {
+    if (cfg_.output.snapshots_before_events > 0) {
+      current_.capture(sim_);
       std::swap(state_.previous, current_);
       state_.have_previous = true;
     }
@@ -284,7 +328,7 @@ class Driver {
 
   /// Writes one event row and, if it is among the largest so far, the snapshot before it.
   void event(const stats::Avalanche& a) {
-    ev_->write_row(row(event_columns, a));
+    ev_->write_row(row(event_columns, EventRecord{a, cfg_.events.transient_strain}));
     const std::uint64_t index = state_.n_events++;
     const std::size_t n_keep = cfg_.output.snapshots_before_events;
     if (n_keep == 0) return;
@@ -366,9 +410,10 @@ class Driver {
     s.simulated_time = sim_.time();
     s.final_strain = sim_.strain();
     s.completed = completed;
-    s.extra = {{"k0", state_.k0},
-               {"threshold", cfg_.events.threshold_factor * state_.k0},
-               {"transient_strain", cfg_.events.k0_window},
+    const bool warm = state_.detecting && state_.detector.warmed_up();
+    s.extra = {{"k0", warm ? state_.detector.k0() : 0.0},
+               {"threshold", warm ? state_.detector.threshold() : 0.0},
+               {"transient_strain", cfg_.events.transient_strain},
                {"event_open_at_end", state_.detector.phase == stats::AvalancheDetector::Phase::idle ? 0.0 : 1.0}};
     if (state_.detector.phase != stats::AvalancheDetector::Phase::idle)
       s.extra.emplace_back("open_event_start_time", state_.detector.event.start_time);

@@ -184,6 +184,19 @@ class Simulation {
 
   /// The global observables now (O(particles + pairs)).
   [[nodiscard]] Observables observe() const {
+    Observables o = observe_scalars();
+    const double area = width_ * (gap_ > 0 ? gap_ : 1.0);
+    for_each_contact([&](const ContactView& c) {
+      const Vec2 f_on_j = -(c.fn * c.normal + c.ft * perp(c.normal));
+      o.contact_stress += f_on_j * c.branch.transpose();
+    });
+    o.contact_stress /= area;
+    return o;
+  }
+
+  /// The observables of one pass over the particles (O(particles)), for sampling every step:
+  /// all of observe() but the contact stress, which stays zero.
+  [[nodiscard]] Observables observe_scalars() const {
     Observables o;
     o.step = step_;
     o.time = time();
@@ -217,12 +230,6 @@ class Simulation {
     o.coordination = n_bulk_ > 0 ? static_cast<double>(2 * n_bulk_bulk_ + (n_contacts_ - n_bulk_bulk_)) /
                                        static_cast<double>(n_bulk_)
                                  : 0.0;
-    const double area = width_ * (gap_ > 0 ? gap_ : 1.0);
-    for_each_contact([&](const ContactView& c) {
-      const Vec2 f_on_j = -(c.fn * c.normal + c.ft * perp(c.normal));
-      o.contact_stress += f_on_j * c.branch.transpose();
-    });
-    o.contact_stress /= area;
     o.multiple_crossings = multiple_crossings_;
     o.vanishing_lines = vanishing_lines_;
     o.neighbor_builds = list_.builds();

@@ -1,17 +1,21 @@
 #pragma once
 /// \file
-/// Avalanches in a sampled signal K(t) (kinetic energy of the gouge): runs above a threshold K0,
-/// optionally merged across short quiet gaps. One definition, two implementations: a batch
+/// Avalanches in a sampled signal K(t) (kinetic energy of the gouge): runs above a threshold,
+/// optionally merged across short quiet gaps. The threshold is either fixed or f·K0(t), where the
+/// baseline K0(t) is the running q-quantile of K over the trailing window W (RunningQuantile,
+/// stats/running.hpp): the quiet level of the run itself, which follows its slow drifts. One definition, two implementations: a batch
 /// detector over a whole series and a streaming detector with constant, trivially copyable state
 /// (for checkpoints) that a simulation feeds one sample at a time. They give identical events.
 ///
 /// Definition. Samples j = 0, 1, ... at times t_j with weights w_j = t_{j+1} − t_j (the left
-/// rectangle rule; the last sample of a series has no weight). Sample j is active when K_j > K0.
+/// rectangle rule; the last sample of a series has no weight). Sample j is active when K_j > T_j,
+/// the threshold at j: the fixed `threshold`, or f·K0_j with K0_j the baseline of the samples
+/// before j (no sample is active until the baseline spans a whole window: the warm-up).
 /// A run is a maximal sequence of active samples a..b; it ends at e = b + 1, the first inactive
 /// sample. Consecutive runs whose quiet gap t_{a'} − t_e is shorter than min_gap are merged. An
 /// event covers the samples a..e−1:
 ///   duration T = t_e − t_a, released energy E_r = γ̇ Σ K_j w_j (the paper's definition),
-///   size S = Σ (K_j − K0)⁺ w_j = ∫ (K − K0)⁺ dt, peak = max K_j,
+///   size S = Σ (K_j − T_j)⁺ w_j = ∫ (K − T)⁺ dt, peak = max K_j, K0 and T at the start,
 /// and for each extra channel c (stress ratio F_s/F_n, stored energy, sliding fraction, ...) the
 /// value before the event (at sample a − 1, or a if the series starts active) and the drop
 /// before − value at sample e. An event still active at the end of the series is closed at the
@@ -24,11 +28,12 @@
 #include <vector>
 
 #include <gouge/stats/powerlaw.hpp>
+#include <gouge/stats/running.hpp>
 
 namespace gouge::stats {
 
 /// Number of pass-through channels an avalanche can carry.
-inline constexpr std::size_t max_extra_channels = 4;
+inline constexpr std::size_t max_extra_channels = 6;
 
 /// One sample of the monitored signal.
 struct AvalancheSample {
@@ -40,9 +45,13 @@ struct AvalancheSample {
 
 /// Detection parameters.
 struct AvalancheOptions {
-  double threshold = 0.0;   ///< K0: a sample is active when K > K0
+  double threshold = 0.0;   ///< fixed threshold T (baseline_window = 0): a sample is active when K > T
   double min_gap = 0.0;     ///< runs separated by a quiet time shorter than this are merged (0: never)
   double shear_rate = 1.0;  ///< γ̇ in E_r = Σ K_j γ̇ w_j
+  double baseline_window = 0.0;    ///< W (s): > 0 makes the threshold f·K0(t) of the running baseline
+  double baseline_quantile = 0.5;  ///< q of the running baseline
+  /// f: T = f·K0(t) with the baseline; with a fixed threshold, K0 = T/f is what events report.
+  double threshold_factor = 1.0;
 };
 
 /// One detected avalanche (see the file comment for the definitions).
@@ -55,6 +64,8 @@ struct Avalanche {
   double released_energy = 0.0;  ///< γ̇ Σ K_j w_j over a..e−1
   double size = 0.0;             ///< Σ (K_j − K0)⁺ w_j over a..e−1
   double peak = 0.0;             ///< max K_j
+  double k0 = 0.0;               ///< K0 at the start (the baseline, or threshold/f when fixed)
+  double threshold = 0.0;        ///< T at the start
   std::size_t n_samples = 0;     ///< e − a
   std::size_t n_runs = 0;        ///< runs above threshold merged into this event
   bool truncated = false;        ///< still active when the series ended
@@ -85,7 +96,9 @@ struct AvalancheDetector {
   };
 
   AvalancheOptions options;         ///< detection parameters
+  RunningQuantile baseline;         ///< K0(t) when options.baseline_window > 0
   Phase phase = Phase::idle;        ///< current phase
+  double previous_threshold = 0.0;  ///< T at the last sample pushed
   bool have_previous = false;       ///< a sample has been pushed
   AvalancheSample previous;         ///< the last sample pushed (its weight is not known yet)
   Avalanche event;                  ///< the event in progress (sums over the samples so far)
@@ -95,7 +108,15 @@ struct AvalancheDetector {
 
   AvalancheDetector() = default;
   /// A detector with these parameters.
-  explicit AvalancheDetector(const AvalancheOptions& o) noexcept : options(o) {}
+  explicit AvalancheDetector(const AvalancheOptions& o) noexcept
+      : options(o), baseline(o.baseline_window, o.baseline_quantile) {}
+
+  /// K0 now: the baseline (0 during the warm-up), or the fixed threshold over f.
+  [[nodiscard]] double k0() const noexcept;
+  /// The threshold the next sample is compared with (+∞ during the baseline's warm-up).
+  [[nodiscard]] double threshold() const noexcept;
+  /// Detection has started: a fixed threshold, or a baseline that spans a whole window.
+  [[nodiscard]] bool warmed_up() const noexcept { return !(options.baseline_window > 0.0) || baseline.ready(); }
 
   /// Feeds the next sample; returns true and fills `out` when an event has completed.
   bool push(const AvalancheSample& sample, Avalanche& out) noexcept;
