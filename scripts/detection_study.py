@@ -124,6 +124,7 @@ def main():
     p.add_argument("--strain", type=float, default=0.5)
     p.add_argument("--seeds", default="1")
     p.add_argument("--set", action="append", default=[], help="extra key=value for every run")
+    p.add_argument("--configs", default="", help="only these, e.g. 1:0.5,2.3H:0 (default: all nine)")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
     extra = [x for kv in a.set for x in ("--set", kv)]
@@ -132,8 +133,11 @@ def main():
           "| open at end | K0 / K0 of profile | CPU s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     panels, first = [], []
+    only = {tuple(c.split(":")) for c in a.configs.split(",") if c}
     for name, lam, orient in LAMBDAS:
         for mu in FRICTIONS:
+            if only and (name, f"{mu:g}") not in only:
+                continue
             for seed in seeds:
                 d = run(a.exe, a.out, name, lam, orient, mu, seed, a.strain, extra)
                 m = metrics(d)
@@ -144,6 +148,8 @@ def main():
                     panels.append((f"λ = {name}, μ = {mu:g} (seed {seed})", d))
                 if name == "1" and mu == FRICTIONS[0]:
                     first.append(d)
+    if not first:
+        return
     rate = json.load(open(os.path.join(first[0], "summary.json")))["parameters"]["run"]["shear_rate"]
     print()
     print("| run | min gap (s) | steady events | shortest wait (s) | waiting-time decades | waits < 10 s |")
@@ -151,7 +157,8 @@ def main():
     for d in first:
         for gap, n, wmin, wdec, short in merge_rule(a.stats, d, rate, a.out):
             print(f"| {os.path.basename(d)} | {gap:g} | {n} | {wmin:.1f} | {wdec:.1f} | {short:.2f} |")
-    figure(panels, os.path.join(a.out, "detection_nine.png"))
+    if len(panels) == 9:
+        figure(panels, os.path.join(a.out, "detection_nine.png"))
     print(f"\nfigure: {os.path.join(a.out, 'detection_nine.png')}")
 
 
