@@ -1,14 +1,12 @@
 // libFuzzer target: the checkpoint reader. The input is an archive payload; it is wrapped in a
 // valid header and checksum (so that the fuzzer reaches the structure, as a crafted file with a
-// recomputed checksum does) and restored into a small sheared simulation, either straight from
-// io::BinaryReader (as gouge-shear does) or through a MemoryReader of the simulation's bytes. A
-// restore must succeed or throw std::runtime_error; a state it accepts must step without a memory
-// error (a SimulationError is fine).
+// recomputed checksum does) and restored into a small sheared simulation through io::BinaryReader
+// (as gouge-shear does). A restore must succeed or throw std::runtime_error; a state it accepts
+// must step without a memory error (a SimulationError is fine).
 //
 // GOUGE_FUZZ_WRITE_SEEDS=DIR writes seed payloads of real states into DIR and exits.
 #include <gouge/io/archive.hpp>
 #include <gouge/sample/sample.hpp>
-#include <gouge/sim/archive.hpp>
 #include <gouge/sim/simulation.hpp>
 
 #include <cstddef>
@@ -47,31 +45,20 @@ gouge::SimulationParameters params() {
   return p;
 }
 
-/// The state after `steps` steps, as MemoryWriter bytes.
-std::vector<std::byte> state_after(std::uint64_t steps) {
-  Sim sim(sample(), params());
-  sim.run(steps);
-  gouge::MemoryWriter w;
-  sim.serialize(w);
-  return w.bytes();
-}
-
-/// A payload of the simulation as io::BinaryWriter stores it (mode 0) or as a vector of
-/// MemoryWriter bytes (mode 1).
-std::vector<std::byte> payload(std::uint64_t steps, int mode) {
+/// The payload of the simulation's state after `steps` steps (a seed input).
+std::vector<std::byte> payload(std::uint64_t steps) {
   Sim sim(sample(), params());
   sim.run(steps);
   gouge::io::BinaryWriter w(kind, 1);
-  if (mode == 0) {
-    sim.serialize(w);
-  } else {
-    gouge::MemoryWriter m;
-    sim.serialize(m);
-    w(m.bytes());
-  }
-  std::vector<std::byte> out(1, std::byte(mode));
-  out.insert(out.end(), w.payload().begin(), w.payload().end());
-  return out;
+  sim.serialize(w);
+  return {w.payload().begin(), w.payload().end()};
+}
+
+/// The archive (header and payload) holding `payload`.
+std::vector<std::byte> archive(std::span<const std::byte> payload) {
+  gouge::io::BinaryWriter w(kind, 1);
+  w.raw(payload.data(), payload.size());
+  return w.bytes();
 }
 
 }  // namespace
@@ -81,11 +68,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     std::filesystem::create_directories(dir);
     int k = 0;
     for (const std::uint64_t steps : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{200}}) {
-      for (const int mode : {0, 1}) {
-        const auto p = payload(steps, mode);
-        std::ofstream out(std::filesystem::path(dir) / ("state_" + std::to_string(k++)), std::ios::binary);
-        out.write(reinterpret_cast<const char*>(p.data()), static_cast<std::streamsize>(p.size()));
-      }
+      const auto p = payload(steps);
+      std::ofstream out(std::filesystem::path(dir) / ("state_" + std::to_string(k++)), std::ios::binary);
+      out.write(reinterpret_cast<const char*>(p.data()), static_cast<std::streamsize>(p.size()));
     }
     std::exit(0);
   }
@@ -93,26 +78,15 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size == 0) return 0;
   static Sim sim(sample(), params());
-  static const std::vector<std::byte> good = state_after(50);
+  static const std::vector<std::byte> good = archive(payload(50));
   {  // start from the same valid state every time
-    gouge::MemoryReader r(good);
+    gouge::io::BinaryReader r(good, "good.bin", kind, 1);
     sim.serialize(r);
   }
-  const int mode = data[0] & 1;
-  gouge::io::BinaryWriter w(kind, 1);
-  w.raw(data + 1, size - 1);
   try {
-    gouge::io::BinaryReader reader(w.bytes(), "fuzz.bin", kind, 1);
-    if (mode == 0) {
-      sim.serialize(reader);
-    } else {
-      std::vector<std::byte> bytes;
-      reader(bytes);
-      gouge::MemoryReader mr(bytes);
-      sim.serialize(mr);
-    }
+    gouge::io::BinaryReader reader(archive(std::as_bytes(std::span(data, size))), "fuzz.bin", kind, 1);
+    sim.serialize(reader);
   } catch (const std::runtime_error&) {
     return 0;  // refused (ArchiveError is a runtime_error)
   }

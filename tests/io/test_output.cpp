@@ -311,6 +311,59 @@ TEST_CASE("archive: named entries round-trip and are checked by name", "[io][arc
   CHECK_THROWS_WITH(short_reader(out), Contains("n.bin: entry \"named.x\": a stored count of 5 exceeds"));
 }
 
+TEST_CASE("archive: a stored count is checked against the bytes left before allocating", "[io][archive]") {
+  // a payload crafted by hand: [u32 name size][name][u64 count][elements]
+  const auto payload = [](std::uint64_t count, std::size_t element_bytes) {
+    BinaryWriter w("counts", 1);
+    const std::string_view name = "v";
+    const auto n = static_cast<std::uint32_t>(name.size());
+    w.raw(&n, sizeof n);
+    w.raw(name.data(), name.size());
+    w.raw(&count, sizeof count);
+    const std::vector<std::byte> data(element_bytes, std::byte{0});
+    w.raw(data.data(), data.size());
+    return w.bytes();
+  };
+  SECTION("2^62 elements") {
+    BinaryReader r(payload(std::uint64_t{1} << 62, 16), "c.bin", "counts", 1);
+    std::vector<double> v;
+    CHECK_THROWS_WITH(r("v", v), Contains("c.bin: entry \"v\": a stored count of 4611686018427387904 exceeds the 16"));
+    CHECK(v.empty());
+    CHECK(v.capacity() == 0);  // nothing was allocated
+  }
+  SECTION("as many elements as bytes left, but each element is 8 bytes") {
+    BinaryReader r(payload(16, 16), "c.bin", "counts", 1);
+    std::vector<double> v;
+    CHECK_THROWS_WITH(r("v", v), Contains("a stored count of 16 exceeds the 16 bytes left"));
+    CHECK(v.capacity() == 0);
+    BinaryReader bytes_ok(payload(16, 16), "c.bin", "counts", 1);
+    std::vector<std::uint8_t> u;  // 16 one-byte elements fit
+    bytes_ok("v", u);
+    bytes_ok.finish();
+    CHECK(u.size() == 16);
+  }
+  SECTION("exactly the elements left") {
+    BinaryReader r(payload(2, 16), "c.bin", "counts", 1);
+    std::vector<double> v{7.0};
+    r("v", v);
+    r.finish();
+    CHECK(v == std::vector<double>{0.0, 0.0});
+  }
+  SECTION("a string and a vector of strings") {
+    BinaryReader r(payload(17, 16), "c.bin", "counts", 1);
+    std::string text;
+    CHECK_THROWS_WITH(r("v", text), Contains("a stored count of 17 exceeds the 16 bytes left"));
+    CHECK(text.empty());
+    BinaryReader rs(payload(std::uint64_t{1} << 40, 16), "c.bin", "counts", 1);
+    std::vector<std::string> words;
+    CHECK_THROWS_WITH(rs("v", words), Contains("a stored count of 1099511627776 exceeds"));
+    CHECK(words.capacity() == 0);
+    BinaryReader three(payload(3, 16), "c.bin", "counts", 1);  // each string takes at least its 8-byte count
+    CHECK_THROWS_WITH(three("v", words), Contains("a stored count of 3 exceeds the 16 bytes left"));
+    CHECK(words.capacity() == 0);
+  }
+}
+
 TEST_CASE("fnv1a64 matches the published test vectors", "[io][archive]") {
   auto h = [](std::string_view s) { return fnv1a64(std::as_bytes(std::span(s.data(), s.size()))); };
   CHECK(h("") == 0xcbf29ce484222325ULL);

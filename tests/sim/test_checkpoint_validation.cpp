@@ -1,8 +1,8 @@
 // Crafted checkpoints: a state patched after serialize() (as a file with a recomputed checksum
 // would hold it) is refused on restore with std::runtime_error naming what is wrong, never read
 // out of bounds, and the simulation keeps the state it had. Runs clean under ASan (asan preset).
+#include <gouge/io/archive.hpp>
 #include <gouge/sample/sample.hpp>
-#include <gouge/sim/archive.hpp>
 #include <gouge/sim/simulation.hpp>
 
 #include <catch2/catch.hpp>
@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -20,70 +21,130 @@
 namespace {
 
 using Bytes = std::vector<std::byte>;
+constexpr const char* kind = "crafted checkpoint";
 
-/// Where an entry's data lies in MemoryWriter bytes ([u64 name size][name][u64 size][data]).
+/// Where an entry lies in an io::BinaryWriter payload: [u32 name size][name][value], a vector's
+/// value being [u64 count][elements].
 struct Entry {
-  std::size_t size_at = 0;  ///< offset of the u64 data size
-  std::size_t data = 0;     ///< offset of the data
-  std::size_t size = 0;     ///< data bytes
+  std::size_t start = 0;     ///< offset of the entry (its name size)
+  std::size_t count_at = 0;  ///< offset of a vector's u64 element count (vectors only)
+  std::size_t data = 0;      ///< offset of the data (scalar bytes or elements)
+  std::size_t size = 0;      ///< data bytes
+  std::size_t element = 0;   ///< bytes per element of a vector, 0 for a scalar
 };
 
-Entry find(const Bytes& b, std::string_view name) {
-  std::size_t pos = 0;
-  while (pos + 8 <= b.size()) {
-    std::uint64_t n = 0, s = 0;
-    std::memcpy(&n, b.data() + pos, 8);
-    const std::string stored(reinterpret_cast<const char*>(b.data() + pos + 8), n);
-    const std::size_t size_at = pos + 8 + n;
-    std::memcpy(&s, b.data() + size_at, 8);
-    if (stored == name) return {size_at, size_at + 8, s};
-    pos = size_at + 8 + s;
+template <class T>
+struct IsVector : std::false_type {};
+template <class T, class A>
+struct IsVector<std::vector<T, A>> : std::true_type {};
+
+/// An io::BinaryWriter that notes where every named entry went (so that a test can patch it).
+struct LayoutWriter {
+  static constexpr bool reading = false;
+  gouge::io::BinaryWriter w{kind, 1};
+  std::map<std::string, Entry, std::less<>> entries;
+  template <class T>
+  void operator()(std::string_view name, const T& value) {
+    const std::size_t start = w.payload().size();
+    w(name, value);
+    Entry e;
+    e.start = start;
+    e.data = start + 4 + name.size();
+    if constexpr (IsVector<T>::value) {
+      static_assert(std::is_trivially_copyable_v<typename T::value_type>);
+      e.count_at = e.data;
+      e.data += 8;
+      e.element = sizeof(typename T::value_type);
+    }
+    e.size = w.payload().size() - e.data;
+    entries.emplace(name, e);
   }
-  throw std::logic_error("no entry " + std::string(name));
+};
+
+/// A payload and its layout.
+struct State {
+  Bytes payload;
+  std::map<std::string, Entry, std::less<>> entries;
+  friend bool operator==(const State& a, const State& b) { return a.payload == b.payload; }
+};
+
+/// The archive file (header with kind, version, size and checksum) holding `payload`.
+Bytes file_of(const Bytes& payload) {
+  gouge::io::BinaryWriter w(kind, 1);
+  w.raw(payload.data(), payload.size());
+  return w.bytes();
+}
+
+const Entry& find(const State& s, std::string_view name) {
+  const auto it = s.entries.find(name);
+  if (it == s.entries.end()) throw std::logic_error("no entry " + std::string(name));
+  return it->second;
 }
 
 template <class T>
-T get(const Bytes& b, std::string_view name, std::size_t index = 0) {
-  const Entry e = find(b, name);
+T get(const State& s, std::string_view name, std::size_t index = 0) {
+  const Entry& e = find(s, name);
   T v;
-  std::memcpy(&v, b.data() + e.data + index * sizeof(T), sizeof(T));
+  std::memcpy(&v, s.payload.data() + e.data + index * sizeof(T), sizeof(T));
   return v;
 }
 
 template <class T>
-Bytes set(Bytes b, std::string_view name, const T& value, std::size_t index = 0) {
-  const Entry e = find(b, name);
+State set(State s, std::string_view name, const T& value, std::size_t index = 0) {
+  const Entry& e = find(s, name);
   REQUIRE((index + 1) * sizeof(T) <= e.size);
-  std::memcpy(b.data() + e.data + index * sizeof(T), &value, sizeof(T));
-  return b;
+  std::memcpy(s.payload.data() + e.data + index * sizeof(T), &value, sizeof(T));
+  return s;
 }
 
-/// Replaces an entry's data (any size).
-Bytes replace(const Bytes& b, std::string_view name, const Bytes& data) {
-  const Entry e = find(b, name);
-  Bytes out(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(e.size_at));
-  const std::uint64_t s = data.size();
-  const auto* sp = reinterpret_cast<const std::byte*>(&s);
-  out.insert(out.end(), sp, sp + 8);
-  out.insert(out.end(), data.begin(), data.end());
-  out.insert(out.end(), b.begin() + static_cast<std::ptrdiff_t>(e.data + e.size), b.end());
+/// Replaces a vector entry's elements (any number; the count is set to match). The offsets of
+/// the entries after it move.
+State replace(const State& s, std::string_view name, const Bytes& data) {
+  const Entry e = find(s, name);
+  REQUIRE(e.element > 0);
+  REQUIRE(data.size() % e.element == 0);
+  State out = s;
+  Bytes& b = out.payload;
+  b.assign(s.payload.begin(), s.payload.begin() + static_cast<std::ptrdiff_t>(e.count_at));
+  const std::uint64_t n = data.size() / e.element;
+  const auto* np = reinterpret_cast<const std::byte*>(&n);
+  b.insert(b.end(), np, np + 8);
+  b.insert(b.end(), data.begin(), data.end());
+  b.insert(b.end(), s.payload.begin() + static_cast<std::ptrdiff_t>(e.data + e.size), s.payload.end());
+  const auto shift = static_cast<std::ptrdiff_t>(data.size()) - static_cast<std::ptrdiff_t>(e.size);
+  for (auto& [key, entry] : out.entries) {
+    if (entry.data > e.data) {
+      entry.start = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(entry.start) + shift);
+      if (entry.count_at > 0) entry.count_at = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(entry.count_at) + shift);
+      entry.data = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(entry.data) + shift);
+    }
+  }
+  out.entries.at(std::string(name)).size = data.size();
   return out;
 }
 
-/// Removes element `index` (of `element` bytes) from an entry.
-Bytes erase(const Bytes& b, std::string_view name, std::size_t index, std::size_t element) {
-  const Entry e = find(b, name);
-  Bytes data(b.begin() + static_cast<std::ptrdiff_t>(e.data), b.begin() + static_cast<std::ptrdiff_t>(e.data + e.size));
-  data.erase(data.begin() + static_cast<std::ptrdiff_t>(index * element),
-             data.begin() + static_cast<std::ptrdiff_t>((index + 1) * element));
-  return replace(b, name, data);
+/// The elements of a vector entry.
+Bytes elements(const State& s, std::string_view name) {
+  const Entry& e = find(s, name);
+  return {s.payload.begin() + static_cast<std::ptrdiff_t>(e.data),
+          s.payload.begin() + static_cast<std::ptrdiff_t>(e.data + e.size)};
+}
+
+/// Removes element `index` (of `element` bytes) from a vector entry.
+State erase(const State& s, std::string_view name, std::size_t index, std::size_t element) {
+  const Entry& e = find(s, name);
+  REQUIRE(e.element == element);
+  Bytes data = elements(s, name);
+  data.erase(data.begin() + static_cast<std::ptrdiff_t>(index * e.element),
+             data.begin() + static_cast<std::ptrdiff_t>((index + 1) * e.element));
+  return replace(s, name, data);
 }
 
 template <class Sim>
-Bytes state_of(Sim& sim) {
-  gouge::MemoryWriter w;
+State state_of(Sim& sim) {
+  LayoutWriter w;
   sim.serialize(w);
-  return w.bytes();
+  return {Bytes(w.w.payload().begin(), w.w.payload().end()), std::move(w.entries)};
 }
 
 template <class Sim>
@@ -99,20 +160,21 @@ template <class Sim>
 struct Fixture {
   gouge::sample::Sample sample = gouge::sample::generate({});
   Sim sim{sample, params<Sim>()};
-  Bytes good;
+  State good;
   Fixture() {
     sim.run(300);
     good = state_of(sim);
   }
   /// Restores `bytes` into a fresh simulation that ran 100 steps; checks that it throws with
   /// `message` and that the fresh simulation's state did not change.
-  void refused(const Bytes& bytes, const std::string& message) {
+  void refused(const State& state, const std::string& message) { refused(state.payload, message); }
+  void refused(const Bytes& payload, const std::string& message) {
     Sim fresh(sample, params<Sim>());
     fresh.run(100);
-    const Bytes before = state_of(fresh);
-    gouge::MemoryReader r(bytes);
+    const State before = state_of(fresh);
+    gouge::io::BinaryReader r(file_of(payload), "crafted.bin", kind, 1);
     CHECK_THROWS_AS(fresh.serialize(r), std::runtime_error);
-    gouge::MemoryReader r2(bytes);
+    gouge::io::BinaryReader r2(file_of(payload), "crafted.bin", kind, 1);
     CHECK_THROWS_WITH(fresh.serialize(r2), Catch::Contains(message));
     CHECK(state_of(fresh) == before);
     fresh.run(10);  // still usable
@@ -128,9 +190,9 @@ TEST_CASE("a valid checkpoint still restores exactly", "[sim][checkpoint]") {
   Fixture<gouge::Simulation<>> f;
   REQUIRE(f.sim.size() == 256);
   gouge::Simulation<> c(f.sample, params<gouge::Simulation<>>());
-  gouge::MemoryReader r(f.good);
+  gouge::io::BinaryReader r(file_of(f.good.payload), "good.bin", kind, 1);
   c.serialize(r);
-  CHECK(r.done());
+  r.finish();
   CHECK(state_of(c) == f.good);
   f.sim.run(50);
   c.run(50);
@@ -155,23 +217,20 @@ TEST_CASE("crafted neighbour pairs are refused, not read out of bounds", "[sim][
   }
   SECTION("out of (i, j) order or repeated") {
     f.refused(set(f.good, "neighbor.pairs", pairs[0], 1), "order");
-    Bytes b = set(f.good, "neighbor.pairs", pairs[2], 1);
+    State b = set(f.good, "neighbor.pairs", pairs[2], 1);
     f.refused(set(b, "neighbor.pairs", pairs[1], 2), "order");
   }
   SECTION("a pair left out, or a valid pair that the reference configuration does not give") {
-    Bytes b = erase(f.good, "neighbor.pairs", 3, sizeof(Pair));
+    State b = erase(f.good, "neighbor.pairs", 3, sizeof(Pair));
     b = erase(b, "sim.records", 3, sizeof(gouge::Simulation<>::Record));
     f.refused(b, "differs from the list its reference configuration gives");
     REQUIRE(pairs[last] < Pair{254U, 255U});
     const Pair extra{254U, 255U};
     const auto* ep = reinterpret_cast<const std::byte*>(&extra);
-    const Entry e = find(f.good, "neighbor.pairs");
-    Bytes list(f.good.begin() + static_cast<std::ptrdiff_t>(e.data),
-               f.good.begin() + static_cast<std::ptrdiff_t>(e.data + e.size));
+    Bytes list = elements(f.good, "neighbor.pairs");
     list.insert(list.end(), ep, ep + sizeof(Pair));
     b = replace(f.good, "neighbor.pairs", list);
-    const Entry er = find(b, "sim.records");
-    Bytes recs(b.begin() + static_cast<std::ptrdiff_t>(er.data), b.begin() + static_cast<std::ptrdiff_t>(er.data + er.size));
+    Bytes recs = elements(b, "sim.records");
     recs.resize(recs.size() + sizeof(gouge::Simulation<>::Record));
     f.refused(replace(b, "sim.records", recs), "differs from the list its reference configuration gives");
   }
@@ -248,23 +307,18 @@ TEST_CASE("records, counters and profile bins must match the configuration", "[s
 
 TEST_CASE("truncated or reordered checkpoints are refused", "[sim][checkpoint]") {
   Fixture<gouge::Simulation<>> f;
-  for (const std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{40}, f.good.size() / 2, f.good.size() - 1})
-    f.refused(Bytes(f.good.begin(), f.good.begin() + static_cast<std::ptrdiff_t>(keep)), "checkpoint");
-}
-
-TEST_CASE("a stored vector size larger than the bytes left is refused before allocating", "[sim][checkpoint]") {
-  std::vector<std::byte> bytes;
-  const auto put = [&](const void* p, std::size_t n) {
-    const auto* b = static_cast<const std::byte*>(p);
-    bytes.insert(bytes.end(), b, b + n);
-  };
-  const std::string name = "v";
-  const std::uint64_t n = name.size(), huge = std::uint64_t{1} << 62;
-  put(&n, 8);
-  put(name.data(), name.size());
-  put(&huge, 8);
-  gouge::MemoryReader r(bytes);
-  std::vector<double> v;
-  CHECK_THROWS_WITH(r("v", v), Catch::Contains("truncated in entry 'v'"));
-  CHECK(v.empty());
+  const Bytes& good = f.good.payload;
+  for (const std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{40}, good.size() / 2, good.size() - 1})
+    f.refused(Bytes(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(keep)), "crafted.bin: ");
+  // sim.acc written before sim.force
+  const Entry& force = find(f.good, "sim.force");
+  const Entry& acc = find(f.good, "sim.acc");
+  REQUIRE(force.data + force.size == acc.start);
+  const auto at = [&](std::size_t k) { return good.begin() + static_cast<std::ptrdiff_t>(k); };
+  Bytes swapped(good.begin(), at(force.start));
+  swapped.insert(swapped.end(), at(acc.start), at(acc.data + acc.size));
+  swapped.insert(swapped.end(), at(force.start), at(force.data + force.size));
+  swapped.insert(swapped.end(), at(acc.data + acc.size), good.end());
+  REQUIRE(swapped.size() == good.size());
+  f.refused(swapped, "entry \"sim.acc\" found where \"sim.force\" was expected");
 }

@@ -1,7 +1,7 @@
 // The simulation against analytic results: collisions, δ, Coulomb plateau, conservation laws,
 // guards, determinism and exact checkpoints.
+#include <gouge/io/archive.hpp>
 #include <gouge/sample/sample.hpp>
-#include <gouge/sim/archive.hpp>
 #include <gouge/sim/simulation.hpp>
 
 #include <catch2/catch.hpp>
@@ -351,12 +351,12 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   CHECK(trajectory_hash(a) == trajectory_hash(b));
 
   // checkpoint after 600 steps, restore into a fresh simulation, continue both
-  gouge::MemoryWriter w;
+  gouge::io::BinaryWriter w("test state", 1);
   a.serialize(w);
   Sim c(s, p);
-  gouge::MemoryReader r(w.bytes());
+  gouge::io::BinaryReader r(w.bytes(), "a.bin", "test state", 1);
   c.serialize(r);
-  CHECK(r.done());
+  CHECK_NOTHROW(r.finish());
   a.run(400 * per);
   c.run(400 * per);
   CHECK(trajectory_hash(a) == trajectory_hash(c));
@@ -376,7 +376,7 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   small.nx = 8;
   small.ny = 8;
   Sim d(gouge::sample::generate(small), p);
-  gouge::MemoryReader r2(w.bytes());
+  gouge::io::BinaryReader r2(w.bytes(), "a.bin", "test state", 1);
   CHECK_THROWS_WITH(d.serialize(r2), Catch::Contains("does not fit"));
 }
 
@@ -403,9 +403,9 @@ TEST_CASE("the separations kept between steps change nothing: forgetting them ev
   for (int k = 0; k < 400 && same; ++k) {
     a.step();
     b.step();
-    gouge::MemoryWriter w;
+    gouge::io::BinaryWriter w("test state", 1);
     b.serialize(w);
-    gouge::MemoryReader r(w.bytes());
+    gouge::io::BinaryReader r(w.bytes(), "b.bin", "test state", 1);
     b.serialize(r);
     same = trajectory_hash(a) == trajectory_hash(b) && record_bits(a) == record_bits(b);
   }

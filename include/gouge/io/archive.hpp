@@ -13,7 +13,7 @@
 /// gouge::io::BinaryReader r(path, "gouge-shear checkpoint", 1); r(state); r.finish();
 /// @endcode
 ///
-/// Entries may be named, as in the simulation's protocol (sim/archive.hpp): `ar("sim.step", step)`
+/// Entries may be named, as in the simulation's protocol (Simulation::serialize): `ar("sim.step", step)`
 /// stores the name before the value, and reading checks it, so that a checkpoint of another layout
 /// is refused with the name of the first entry that differs. A call with exactly two arguments of
 /// which the first is a string literal, `const char*` or `std::string_view` is a named entry;
@@ -94,6 +94,26 @@ struct IsMersenne<std::mersenne_twister_engine<U, W, N, M, R, A, Us, D, S, B, T,
 template <class T>
 concept FixedEigen = std::is_base_of_v<Eigen::PlainObjectBase<T>, T> && T::SizeAtCompileTime != Eigen::Dynamic;
 
+/// The fewest bytes that one stored T takes: a lower bound by which a stored element count is
+/// checked against the bytes left before a container is allocated. A type with its own
+/// serialize() counts as 1 byte (it may store little).
+template <class Ar, class T>
+constexpr std::size_t min_stored_size() {
+  if constexpr (MemberSerializable<Ar, T> || FreeSerializable<Ar, T>) {
+    return 1;
+  } else if constexpr (std::is_same_v<T, std::string> || IsVector<T>::value || IsMersenne<T>::value) {
+    return sizeof(std::uint64_t);  // the count
+  } else if constexpr (IsStdArray<T>::value) {
+    return std::tuple_size_v<T> * min_stored_size<Ar, typename T::value_type>();
+  } else if constexpr (IsPair<T>::value) {
+    return min_stored_size<Ar, typename T::first_type>() + min_stored_size<Ar, typename T::second_type>();
+  } else if constexpr (FixedEigen<T>) {
+    return sizeof(typename T::Scalar) * static_cast<std::size_t>(T::SizeAtCompileTime);
+  } else {
+    return sizeof(T);
+  }
+}
+
 /// Dispatch of one value for either archive (`Ar::reading` tells the direction).
 template <class Ar, class T>
 void visit(Ar& ar, T& x) {
@@ -110,7 +130,7 @@ void visit(Ar& ar, T& x) {
     using E = typename T::value_type;
     std::uint64_t n = x.size();
     ar.raw(&n, sizeof n);
-    if constexpr (Ar::reading) x.resize(ar.checked_count(n, std::is_trivially_copyable_v<E> ? sizeof(E) : 1));
+    if constexpr (Ar::reading) x.resize(ar.checked_count(n, min_stored_size<Ar, E>()));
     if constexpr (std::is_trivially_copyable_v<E> && !std::is_same_v<E, bool> && !MemberSerializable<Ar, E> &&
                   !FreeSerializable<Ar, E>) {
       ar.raw(x.data(), x.size() * sizeof(E));

@@ -13,7 +13,7 @@ namespace gouge {
 
 namespace detail {
 /// True for an archive that restores (overwrites the values it visits): one with a `reading`
-/// tag set, or one without the tag that does not accept const values (sim/archive.hpp's MemoryReader).
+/// tag set (io::BinaryReader), or one without the tag that does not accept const values.
 template <class Archive>
 inline constexpr bool restoring_archive = [] {
   if constexpr (requires { Archive::reading; })

@@ -28,9 +28,9 @@
 #include <gouge/integrate/integrator.hpp>
 #include <gouge/integrate/time_step.hpp>
 #include <gouge/integrate/verlet.hpp>
+#include <gouge/io/archive.hpp>
 #include <gouge/neighbor/verlet_list.hpp>
 #include <gouge/sample/sample.hpp>
-#include <gouge/sim/archive.hpp>
 #include <gouge/sim/error.hpp>
 #include <gouge/sim/observables.hpp>
 #include <gouge/sim/parameters.hpp>
@@ -327,8 +327,10 @@ class Simulation {
 
   // ---- checkpoints --------------------------------------------------------------------------
 
-  /// Visits every piece of state (archive.hpp protocol). Restoring into a Simulation built from
-  /// the same sample and parameters makes the continued run bit-identical to the uninterrupted one.
+  /// Visits every piece of state as named entries, `ar("sim.step", step)` (io/archive.hpp:
+  /// io::BinaryWriter writes, io::BinaryReader restores, from a file or from bytes in memory).
+  /// Restoring into a Simulation built from the same sample and parameters makes the continued
+  /// run bit-identical to the uninterrupted one.
   /// A restored state is checked before use (sizes, indices, pair list, finite values, step count
   /// against the wall positions), so that no input, however crafted, reads out of bounds: on any
   /// problem it throws std::runtime_error naming the entry ("does not fit" for another sample)
@@ -336,13 +338,13 @@ class Simulation {
   template <class Archive>
   void serialize(Archive& ar) {
     if constexpr (detail::restoring_archive<Archive>) {
-      MemoryWriter backup;
+      io::BinaryWriter backup(backup_kind, 1);
       visit_state(backup);
       try {
         visit_state(ar);
         validate_restored();
       } catch (...) {
-        MemoryReader previous(backup.bytes());
+        io::BinaryReader previous(backup.bytes(), "the state before the restore", backup_kind, 1);
         visit_state(previous);
         reset_pair_cache();
         update_world();
@@ -358,6 +360,8 @@ class Simulation {
  private:
   /// The largest step count a checkpoint may hold: 2^53, where step × Δt stops being exact.
   static constexpr std::uint64_t max_checkpoint_steps = std::uint64_t{1} << 53;
+  /// Kind of the in-memory archive that keeps the state while a restore is tried.
+  static constexpr const char* backup_kind = "gouge::Simulation state";
 
   /// Forwards the integrator's entries and checks, when restoring, that each is an array of
   /// 3 n finite values (the integrators check nothing themselves).
