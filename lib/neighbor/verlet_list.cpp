@@ -1,9 +1,12 @@
 #include <gouge/neighbor/verlet_list.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <utility>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace gouge {
 
@@ -34,15 +37,37 @@ void VerletList::build(const NeighborInput& in) {
   // Input validation: the grid's integer casts below need finite coordinates, x within 10^9
   // periods (so that wrapping stays exact to a fraction of a cell) and fewer than 2^24 rows. A run
   // that blew up, or a crafted checkpoint's velocities, ends here with a message, not in a cast.
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!(std::isfinite(in.y[k]) && std::abs(in.x[k]) <= 1e9 * width_))
-      throw std::runtime_error("VerletList: particle " + std::to_string(k) + " is at (" + std::to_string(in.x[k]) +
-                               ", " + std::to_string(in.y[k]) +
-                               ") m: not finite, or more than 10^9 periods from the origin");
+  bool bad = false;
+  for (std::size_t k = 0; k < n; ++k) bad = bad || !(std::isfinite(in.y[k]) && std::abs(in.x[k]) <= 1e9 * width_);
+  if (bad) {
+    std::vector<std::uint32_t> out;
+    bool non_finite = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (std::isfinite(in.y[k]) && std::abs(in.x[k]) <= 1e9 * width_) continue;
+      out.push_back(static_cast<std::uint32_t>(k));
+      non_finite = non_finite || !std::isfinite(in.x[k]) || !std::isfinite(in.y[k]);
+    }
+    std::string list;
+    for (std::size_t q = 0; q < out.size() && q < 10; ++q)
+      list += fmt::format("{}{} at ({:g}, {:g}) m", q ? ", " : "", out[q], in.x[out[q]], in.y[out[q]]);
+    if (out.size() > 10) list += fmt::format(", ... ({} in all)", out.size());
+    throw NeighborInputError(non_finite, std::move(out),
+                             fmt::format("VerletList: particle(s) {}: not finite, or more than 10^9 periods of "
+                                         "{:g} m from the origin",
+                                         list, width_));
   }
-  if (!(range > 0.0 && std::isfinite(range) && (y_hi - y_lo) / range < 16777216.0 && width_ / range < 16777216.0))
-    throw std::runtime_error("VerletList: the particles spread over " + std::to_string(y_hi - y_lo) +
-                             " m in y, more than 2^24 interaction ranges of " + std::to_string(range) + " m");
+  if (!(range > 0.0 && std::isfinite(range) && (y_hi - y_lo) / range < 16777216.0 && width_ / range < 16777216.0)) {
+    std::uint32_t lo = 0, hi = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (in.y[k] < in.y[lo]) lo = static_cast<std::uint32_t>(k);
+      if (in.y[k] > in.y[hi]) hi = static_cast<std::uint32_t>(k);
+    }
+    throw NeighborInputError(false, lo == hi ? std::vector<std::uint32_t>{lo} : std::vector<std::uint32_t>{lo, hi},
+                             fmt::format("VerletList: the particles spread over {:g} m in y (particle {} at y = "
+                                         "{:g} m, particle {} at y = {:g} m), more than 2^24 interaction ranges "
+                                         "of {:g} m",
+                                         y_hi - y_lo, lo, y_lo, hi, y_hi, range));
+  }
   if (width_ < 2.0 * range)
     throw std::invalid_argument("VerletList: period " + std::to_string(width_) +
                                 " m is shorter than twice the interaction range " + std::to_string(range) +

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace {
@@ -111,4 +113,46 @@ TEST_CASE("Verlet list rejects a period too short for minimum image", "[neighbor
   gouge::VerletList list(3.0, 0.1);
   CHECK_THROWS_WITH(list.build(c.input()), Catch::Contains("shorter than twice"));
   CHECK_THROWS_AS(gouge::VerletList(0.0, 0.1), std::invalid_argument);
+}
+
+TEST_CASE("Verlet list refuses positions it cannot grid with NeighborInputError, keeping its list", "[neighbor]") {
+  std::mt19937_64 rng(7);
+  const Config good = random_config(rng, 40, 12.0, 6.0);
+  gouge::VerletList list(12.0, 0.15);
+  list.build(good.input());
+  const std::vector<gouge::NeighborPair> before(list.pairs().begin(), list.pairs().end());
+  REQUIRE_FALSE(before.empty());
+  const auto refused = [&](const Config& c) {
+    try {
+      list.build(c.input());
+    } catch (const gouge::NeighborInputError& e) {
+      CHECK(std::vector<gouge::NeighborPair>(list.pairs().begin(), list.pairs().end()) == before);
+      CHECK(list.builds() == 1);
+      return e;
+    }
+    FAIL("no NeighborInputError");
+    throw std::logic_error("unreachable");
+  };
+  Config c = good;
+  c.x[3] = std::numeric_limits<double>::quiet_NaN();
+  c.y[9] = std::numeric_limits<double>::infinity();
+  c.x[20] = 2e10 * 12.0;  // finite, but more than 10^9 periods out
+  gouge::NeighborInputError e = refused(c);
+  CHECK(e.non_finite());
+  CHECK(e.particles() == std::vector<std::uint32_t>{3, 9, 20});
+  CHECK_THAT(e.what(), Catch::Contains("3 at (nan,") && Catch::Contains(", inf) m") && Catch::Contains("20 at (2.4e+11"));
+  c = good;
+  c.x[20] = -2e10 * 12.0;
+  e = refused(c);
+  CHECK_FALSE(e.non_finite());
+  CHECK(e.particles() == std::vector<std::uint32_t>{20});
+  c = good;
+  c.y[5] = 1e9;  // 10^9 m over ranges of about 1.5 m
+  e = refused(c);
+  CHECK_FALSE(e.non_finite());
+  REQUIRE(e.particles().size() == 2);
+  CHECK(e.particles()[1] == 5);
+  CHECK_THAT(e.what(), Catch::Contains("spread over"));
+  CHECK_NOTHROW(list.build(good.input()));  // still usable
+  CHECK(list.builds() == 2);
 }

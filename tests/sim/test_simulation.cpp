@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -334,6 +336,54 @@ TEST_CASE("NaN and containment stop the step with the particle ids", "[sim][guar
     CHECK(e.kind() == gouge::SimulationError::Kind::non_finite);
     CHECK(e.step() == 4);
     CHECK(e.particles() == std::vector<std::uint32_t>{1});
+  }
+}
+
+TEST_CASE("a state the neighbour list cannot take stops the step with a SimulationError", "[sim][guard]") {
+  // huge or infinite velocities: the predicted positions fail VerletList::build's input checks,
+  // which the step reports as its SimulationError (the driver then saves the failed state)
+  Sample s;
+  s.width = 40.0;
+  s.height = 4.0;
+  s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0));
+  s.cells.push_back(rectangle(12.0, 2.0, 1.0, 1.0));
+  s.cells.push_back(rectangle(20.0, 2.0, 1.0, 1.0));
+  s.kinds = {Kind::bulk, Kind::bulk, Kind::bulk};
+  const auto failure = [&](const gouge::Vec2& v, std::uint32_t particle) {
+    gouge::Simulation<> sim(s, {});
+    sim.run(3);
+    sim.set_velocity(particle, v, 0.0);
+    try {
+      sim.step();
+    } catch (const gouge::SimulationError& e) {
+      CHECK(sim.steps() == 3);  // the failed step is not counted
+      return e;
+    }
+    FAIL("no SimulationError");
+    throw std::logic_error("unreachable");
+  };
+  SECTION("x beyond 10^9 periods") {
+    const gouge::SimulationError e = failure({1e300, 0.0}, 1);
+    CHECK(e.kind() == gouge::SimulationError::Kind::out_of_range);
+    CHECK(e.step() == 4);
+    CHECK(e.particles() == std::vector<std::uint32_t>{1});
+    CHECK_THAT(e.what(), Catch::StartsWith("step 4: ") && Catch::Contains("neighbour grid") &&
+                             Catch::Contains("particle(s) 1 at (5e+297, 2) m") && Catch::Contains("10^9 periods"));
+  }
+  SECTION("an infinite position") {
+    const gouge::SimulationError e = failure({0.0, -std::numeric_limits<double>::infinity()}, 2);
+    CHECK(e.kind() == gouge::SimulationError::Kind::non_finite);
+    CHECK(e.step() == 4);
+    CHECK(e.particles() == std::vector<std::uint32_t>{2});
+    CHECK_THAT(e.what(), Catch::StartsWith("step 4: ") && Catch::Contains("2 at (20, -inf) m"));
+  }
+  SECTION("a spread over 2^24 interaction ranges in y") {
+    const gouge::SimulationError e = failure({0.0, 1e12}, 0);
+    CHECK(e.kind() == gouge::SimulationError::Kind::out_of_range);
+    CHECK(e.step() == 4);
+    CHECK(e.particles() == std::vector<std::uint32_t>{1, 0});  // the lowest, then the highest
+    CHECK_THAT(e.what(), Catch::StartsWith("step 4: ") && Catch::Contains("spread over") &&
+                             Catch::Contains("2^24 interaction ranges"));
   }
 }
 

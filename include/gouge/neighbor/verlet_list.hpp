@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace gouge {
@@ -22,6 +24,23 @@ inline constexpr bool restoring_archive = [] {
     return !requires(Archive& ar, const std::vector<double>& v) { ar("x", v); };
 }();
 }  // namespace detail
+
+/// Thrown by VerletList::build() when the configuration cannot be put on its cell grid: a
+/// position is not finite, an x lies more than 10^9 periods from 0, or the particles spread over
+/// 2^24 interaction ranges or more in y. A simulation turns it into a SimulationError of its step.
+class NeighborInputError : public std::runtime_error {
+ public:
+  NeighborInputError(bool non_finite, std::vector<std::uint32_t> particles, const std::string& what)
+      : std::runtime_error(what), non_finite_(non_finite), particles_(std::move(particles)) {}
+  /// True when a position is NaN or infinite (otherwise it is finite but out of range).
+  [[nodiscard]] bool non_finite() const noexcept { return non_finite_; }
+  /// The particles concerned: every one out of range, or the lowest and the highest in y.
+  [[nodiscard]] const std::vector<std::uint32_t>& particles() const noexcept { return particles_; }
+
+ private:
+  bool non_finite_;
+  std::vector<std::uint32_t> particles_;
+};
 
 /// A candidate pair of particles, i < j.
 struct NeighborPair {
@@ -58,9 +77,9 @@ class VerletList {
 
   /// Rebuilds the list from the current configuration and remembers it as the reference.
   /// Throws std::invalid_argument if the period is shorter than twice the largest interaction
-  /// range (2 r_max + skin), where minimum image would miss pairs, and std::runtime_error if a
+  /// range (2 r_max + skin), where minimum image would miss pairs, and NeighborInputError if a
   /// position is not finite or x is more than 10^9 periods from 0, or the particles spread over
-  /// 2^24 ranges or more in y (the grid could not be indexed).
+  /// 2^24 ranges or more in y (the grid could not be indexed). The list is unchanged then.
   void build(const NeighborInput& in);
 
   /// True when some particle's vertices may have moved more than skin/2 since the last build

@@ -10,7 +10,8 @@
 ///      found then, skipped while the pair was apart along it by more than its vertices have moved
 ///      since; then overlap()); the law gives the force and the new history of each contact;
 ///      forces, torques and wall loads are accumulated;
-///   5. a non-finite value or a containment stops the step with a SimulationError;
+///   5. a non-finite value, a position the neighbour grid cannot index (step 2) or a containment
+///      stops the step with a SimulationError;
 ///   6. the integrator corrects with the accelerations; the walls are put on their lines again.
 /// Nothing in the loop allocates (after the first steps) or calls a virtual function.
 ///
@@ -112,14 +113,20 @@ class Simulation {
       : Simulation(sample, params, make_default_law(params.material, 0.5 * mean_bulk_mass(sample, params.material.density))) {}
 
   /// Advances one time step. Throws SimulationError (see error.hpp) when the step produces a
-  /// non-finite value or a containment.
+  /// non-finite value, a position out of the neighbour grid's range or a containment.
   void step() {
     PhaseClock clock(timing_);
     integ_.predict();
     const double t = static_cast<double>(step_ + 1) * params_.dt;
     impose_walls(t);
     clock.lap(times_.integration);
-    if (list_.needs_rebuild(neighbor_input())) rebuild();
+    if (list_.needs_rebuild(neighbor_input())) {
+      try {
+        rebuild();
+      } catch (const NeighborInputError& e) {
+        report_neighbor_input(e);
+      }
+    }
     clock.lap(times_.neighbors);
     update_world();
     clock.lap(times_.vertices);
@@ -845,6 +852,15 @@ class Simulation {
     throw SimulationError(SimulationError::Kind::non_finite, step_ + 1, bad,
                           "step " + std::to_string(step_ + 1) + ": non-finite position, velocity or force of particle(s) " +
                               list);
+  }
+
+  /// A predicted configuration that the neighbour list cannot take (huge or infinite velocities):
+  /// the SimulationError of this step.
+  [[noreturn]] void report_neighbor_input(const NeighborInputError& e) const {
+    throw SimulationError(e.non_finite() ? SimulationError::Kind::non_finite : SimulationError::Kind::out_of_range,
+                          step_ + 1, e.particles(),
+                          "step " + std::to_string(step_ + 1) + ": the predicted positions cannot be put on the " +
+                              "neighbour grid: " + e.what());
   }
 
   [[nodiscard]] double affine_velocity(double y) const noexcept {
