@@ -91,6 +91,11 @@ CommandLine parse_command_line(int argc, const char* const* argv, const Program&
   } catch (const std::exception& e) {
     return failed(program, exit_usage, e.what());
   }
+  try {
+    resolve_sample_file(req.config);  // records (or, on --resume, checks) the sample file's hash
+  } catch (const std::exception& e) {
+    return failed(program, exit_io, e.what());
+  }
   return {std::move(req), exit_ok};
 }
 

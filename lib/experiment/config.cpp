@@ -9,6 +9,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -17,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <sstream>
+#include <system_error>
 #include <variant>
 
 #include <unistd.h>
@@ -47,6 +49,37 @@ std::string format_number(double x) {
 }
 
 std::string quote(std::string_view s) { return fmt::format("\"{}\"", s); }
+
+/// A TOML basic string (also a JSON string): quotes, backslashes and control characters escaped.
+std::string toml_string(std::string_view s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (u < 0x20 || u == 0x7f) {
+      out += fmt::format("\\u{:04x}", u);
+    } else {
+      out += ch;
+    }
+  }
+  return out + '"';
+}
+
+/// Empty when `s` is valid UTF-8 without control characters, else what is wrong.
+std::string text_problem(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto u = static_cast<unsigned char>(s[i]);
+    if (u < 0x20 || u == 0x7f) return fmt::format("control character 0x{:02x} at byte {}", u, i);
+    const std::size_t n = u < 0x80 ? 1 : (u >> 5) == 0x6 ? 2 : (u >> 4) == 0xe ? 3 : (u >> 3) == 0x1e ? 4 : 0;
+    bool ok = n > 0 && i + n <= s.size() && !(n == 2 && u < 0xc2);
+    for (std::size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
+    if (!ok) return fmt::format("invalid UTF-8 at byte {}", i);
+    i += n;
+  }
+  return {};
+}
 
 double as_number(const Value& v) {
   if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
@@ -90,7 +123,7 @@ constexpr Range positive{0.0, true};
 constexpr Range non_negative{0.0, false};
 
 /// How a value is written in the TOML text.
-enum class Kind { integer, number, choice, orientation, number_or_name };
+enum class Kind { integer, number, choice, orientation, number_or_name, text };
 
 struct Field {
   std::string name;
@@ -258,6 +291,29 @@ const std::vector<Field>& base_schema() {
       number(
           "sample.shrink", "-", "scale of every cell about its centroid (1 = packed start)",
           Range{0.0, true, 1.0, false}, [](auto& c) -> auto& { return c.sample.shrink; }),
+      with_effect(Field{"sample.file", "-",
+                        "sample file written by gouge-sample --out (the keys above are then ignored); \"\" = "
+                        "generate the sample",
+                        Kind::text,
+                        [](ExperimentConfig& c, const Value& v) {
+                          const std::string& path = as_string(v);
+                          if (std::string why = text_problem(path); !why.empty())
+                            throw FieldError{fmt::format("expected a file path, got {}", why)};
+                          c.sample.file = path;
+                        },
+                        [](const ExperimentConfig& c) { return toml_string(c.sample.file); }},
+                  [](ExperimentConfig& c) { c.sample.file_hash.clear(); }),  // a new file, a new hash
+      Field{"sample.file_hash", "-",
+            "FNV-1a 64 hash of sample.file (16 hex digits), written by the program and checked on every run",
+            Kind::text,
+            [](ExperimentConfig& c, const Value& v) {
+              const std::string& h = as_string(v);
+              if (!h.empty() && (h.size() != 16 || h.find_first_not_of("0123456789abcdef") != std::string::npos))
+                throw FieldError{fmt::format("expected \"\" or 16 lowercase hexadecimal digits, got {}",
+                                             toml_string(h))};
+              c.sample.file_hash = h;
+            },
+            [](const ExperimentConfig& c) { return toml_string(c.sample.file_hash); }},
 
       number(
           "material.density", "kg/m^2", "areal density rho", positive,
@@ -523,7 +579,7 @@ Value parse_value_text(std::string_view text, Kind kind) {
   if (text.size() >= 2 && (text.front() == '"' || text.front() == '\'') && text.back() == text.front()) {
     return std::string(text.substr(1, text.size() - 2));
   }
-  if (kind == Kind::choice) return std::string(text);
+  if (kind == Kind::choice || kind == Kind::text) return std::string(text);
   std::int64_t i = 0;
   if (auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), i);
       ec == std::errc{} && p == text.data() + text.size()) {
@@ -594,11 +650,15 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
                      "1 to 1e18 steps; change run.strain or set run.steps",
                      c.run.strain, c.run.shear_rate, c.run.dt, c.run.strain / (c.run.shear_rate * c.run.dt)));
   }
+  if (!c.sample.file_hash.empty() && c.sample.file.empty()) {
+    fail("sample.file_hash", "given without sample.file (the hash of which file?)");
+  }
+  const bool generated = c.sample.file.empty();  // else the generator keys are not used
   // Bounds within the schema's ranges (checked here so that the schema's messages stay as they are).
   // The Verlet list needs a period of more than twice the neighbour range (two particle diameters
   // plus the skin): measured, nx = 5 is the least an isotropic sample runs with (nx = 4 works
   // only for cells stretched along x; stretched along y needs more, which the simulation reports).
-  if (c.sample.nx < min_nx) {
+  if (generated && c.sample.nx < min_nx) {
     fail("sample.nx", fmt::format("{} cells across are too few: expected at least {} (the period must exceed "
                                   "twice the neighbour range, two particle diameters plus the skin)",
                                   c.sample.nx, min_nx));
@@ -617,13 +677,13 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
   // memory: gouge-shear's peak RSS measured (/usr/bin/time -v, 2 steps, docs/io.md) at 128x128
   // (77.7 MB) and 256x256 (295 MB): 5.3 MB + 4.5 kB per lattice cell
   if (const double need = run_memory_bytes(c.sample.nx, c.sample.ny), have = physical_memory_bytes();
-      have > 0 && need > have) {
+      generated && have > 0 && need > have) {
     fail(c.sample.nx >= c.sample.ny ? "sample.nx" : "sample.ny",
          fmt::format("sample.nx x sample.ny = {} x {} cells would need about {:.3g} GB (4.5 kB per cell), more than "
                      "the {:.3g} GB of memory of this machine",
                      c.sample.nx, c.sample.ny, need / 1e9, have / 1e9));
   }
-  if (c.events.profile_bins > c.sample.ny) {
+  if (generated && c.events.profile_bins > c.sample.ny) {
     fail("events.profile_bins", fmt::format("{} bins exceed sample.ny = {} rows", c.events.profile_bins, c.sample.ny));
   }
 }
@@ -693,9 +753,9 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
     } else {
       throw ConfigError(source, name, line_of(*node),
                         fmt::format("expected {}, got a TOML {}",
-                                    f->kind == Kind::integer  ? "an integer"
-                                    : f->kind == Kind::choice ? "a string"
-                                                              : "a number",
+                                    f->kind == Kind::integer                               ? "an integer"
+                                    : f->kind == Kind::choice || f->kind == Kind::text ? "a string"
+                                                                                       : "a number",
                                     toml_type_name(*node)));
     }
     try {
@@ -738,7 +798,14 @@ ExperimentConfig load_config(const std::filesystem::path& path, std::span<const 
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ConfigError(path.string(), "", 0, "read error");
-  return parse_config(text.str(), path.string(), law_keys);
+  ExperimentConfig c = parse_config(text.str(), path.string(), law_keys);
+  // a relative sample.file names a file beside the configuration file
+  if (const std::filesystem::path file(c.sample.file); !c.sample.file.empty() && file.is_relative()) {
+    const std::filesystem::path dir = std::filesystem::absolute(path, ec).parent_path();
+    if (ec) throw ConfigError(path.string(), "sample.file", 0, fmt::format("cannot resolve {}: {}", c.sample.file, ec.message()));
+    c.sample.file = (dir / file).lexically_normal().string();
+  }
+  return c;
 }
 
 void apply_overrides(ExperimentConfig& config, std::span<const std::string> assignments) {
@@ -771,6 +838,13 @@ void apply_overrides(ExperimentConfig& config, std::span<const std::string> assi
       throw ConfigError(source, name, 0, e.message);
     }
     if (!damping_given && (name == "material.restitution_n" || name == "material.damping_n")) mark_damping(updated, name);
+    // a relative sample.file on the command line names a file in the current directory
+    if (const std::filesystem::path file(updated.sample.file);
+        name == "sample.file" && !updated.sample.file.empty() && file.is_relative()) {
+      std::error_code ec;
+      updated.sample.file = std::filesystem::absolute(file, ec).lexically_normal().string();
+      if (ec) throw ConfigError(source, name, 0, fmt::format("cannot make {} absolute: {}", file.string(), ec.message()));
+    }
     resolve(updated);
   }
   validate_impl(updated, source, [](std::string_view) { return 0U; });

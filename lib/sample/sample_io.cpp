@@ -212,8 +212,11 @@ Sample read_sample(const std::filesystem::path& path) {
   if (!in) throw std::runtime_error(fmt::format("{}: cannot open sample file: {}", name, std::strerror(errno)));
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  if (in.bad()) throw std::runtime_error(fmt::format("{}: read error", name));
+  return parse_sample(buffer.str(), name);
+}
 
+Sample parse_sample(std::string_view text, std::string_view name) {
   Sample s;
   std::vector<int> line_of;  // line of each particle
   std::size_t expected = 0;
@@ -225,7 +228,7 @@ Sample read_sample(const std::filesystem::path& path) {
   std::size_t pos = 0;
   while (pos < text.size()) {
     const std::size_t eol = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = trim(std::string_view(text).substr(pos, eol - pos));
+    const std::string_view line = trim(text.substr(pos, eol - pos));
     pos = eol + 1;
     ++line_no;
     if (line.empty() || line.front() == '#') continue;

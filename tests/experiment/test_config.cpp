@@ -46,6 +46,8 @@ ExperimentConfig non_default() {
   c.sample.orientation_deg = 30.5;
   c.sample.seed = 9'000'000'000'000'000'000ULL;
   c.sample.shrink = 0.99;
+  c.sample.file = "/data/sé \"quoted\" \\ dir/s.txt";  // escaped in TOML and JSON
+  c.sample.file_hash = "0123456789abcdef";
   c.material.kt_over_kn = 0.1 + 0.2;  // not a short decimal
   c.material.friction = 5.0;
   c.material.damping = Damping::explicit_value;
@@ -117,6 +119,8 @@ TEST_CASE("to_json holds every key with its resolved value", "[io][config]") {
   CHECK(j["run"]["integrator"] == "verlet");
   CHECK(j["run"]["steps"] == 12345);
   CHECK(j["events"]["k0_method"] == "affine");
+  CHECK(j["sample"]["file"] == c.sample.file);
+  CHECK(j["sample"]["file_hash"] == "0123456789abcdef");
   std::size_t n = 0;
   for (const auto& [table, keys] : j.items()) n += keys.size();
   CHECK(n == config_keys().size());

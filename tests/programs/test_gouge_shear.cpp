@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <sys/wait.h>
@@ -384,4 +385,115 @@ TEST_CASE("gouge-shear: the snapshot index comes back from the checkpoint") {
   fs::remove(cut / "snapshots.pvd");  // lost: the checkpoint still knows its entries
   REQUIRE(run("--resume " + cut.string() + " --steps 4000").status == 0);
   CHECK(slurp(cut / "snapshots.pvd") == slurp(ref / "snapshots.pvd"));
+}
+
+namespace {
+/// gouge-sample with `args` (a shell word list).
+Run run_sample(const std::string& args) { return gouge::testing::run_program(GOUGE_SAMPLE_EXE, args); }
+
+/// Every file under `dir` with its content (relative path → bytes).
+std::vector<std::pair<std::string, std::string>> tree(const fs::path& dir) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files.emplace_back(fs::relative(e.path(), dir).string(), slurp(e.path()));
+  std::sort(files.begin(), files.end());
+  return files;
+}
+}  // namespace
+
+TEST_CASE("gouge-shear: sample.file runs a gouge-sample file exactly as the generated sample") {
+  const fs::path dir = work / "sample_file";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const Run made = run_sample("--nx 8 --ny 8 --seed 5 --out " + (dir / "s.txt").string());
+  INFO(made.err);
+  REQUIRE(made.status == 0);
+  const std::string steps = " --steps 3000";
+  const Run generated = run(small + " --set sample.seed=5" + steps + " --out " + (dir / "generated").string());
+  INFO(generated.err);
+  REQUIRE(generated.status == 0);
+  // from a TOML file with a path relative to it (the generator keys of `small` are ignored)
+  std::ofstream(dir / "exp.toml") << "[sample]\nfile = \"s.txt\"\nseed = 999\n";
+  const Run from_toml = run((dir / "exp.toml").string() + " " + small + steps + " --out " + (dir / "toml").string());
+  INFO(from_toml.err);
+  REQUIRE(from_toml.status == 0);
+  // from --set with a path relative to the current directory
+  const fs::path relative = fs::relative(dir / "s.txt", fs::current_path());
+  REQUIRE(relative.is_relative());
+  const Run from_set = run(small + " --set sample.file=" + relative.string() + steps + " --out " + (dir / "set").string());
+  INFO(from_set.err);
+  REQUIRE(from_set.status == 0);
+
+  const std::string ts = slurp(dir / "generated" / "timeseries.csv");
+  REQUIRE(read_table(dir / "generated" / "timeseries.csv").rows.size() == 3000 / 20);
+  for (const char* run_dir : {"toml", "set"}) {
+    CAPTURE(run_dir);
+    CHECK(slurp(dir / run_dir / "timeseries.csv") == ts);  // bit-identical
+    CHECK(slurp(dir / run_dir / "events.csv") == slurp(dir / "generated" / "events.csv"));
+    // config.toml records the absolute path and the file's hash
+    const auto cfg = gouge::experiment::load_config(dir / run_dir / "config.toml");
+    CHECK(cfg.sample.file == fs::absolute(dir / "s.txt").lexically_normal().string());
+    CHECK(cfg.sample.file_hash == gouge::experiment::sample_file_hash(slurp(dir / "s.txt")));
+    CHECK(nlohmann::json::parse(slurp(dir / run_dir / "summary.json"))["n_particles"] == 64);
+  }
+}
+
+TEST_CASE("gouge-shear: a missing, malformed or changed sample file is refused before anything is written") {
+  const fs::path dir = work / "sample_file_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "out";
+  const Run missing = run(small + " --set sample.file=" + (dir / "none.txt").string() + " --steps 100 --out " + out.string());
+  CHECK(missing.status == 1);
+  CHECK(missing.err.find("sample.file: " + (dir / "none.txt").string() + ": no such file") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+
+  std::ofstream(dir / "bad.txt") << "gouge-sample-format 1\nwidth 8\nheight 8\nparticles 1\nbulk 3 0 0 1 0\n";
+  const Run malformed = run(small + " --set sample.file=" + (dir / "bad.txt").string() + " --steps 100 --out " + out.string());
+  CHECK(malformed.status == 1);
+  CHECK(malformed.err.find((dir / "bad.txt").string() + ":5: particle 0: expected 6 coordinates") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+
+  REQUIRE(run_sample("--nx 8 --ny 8 --out " + (dir / "s.txt").string()).status == 0);
+  const Run wrong_hash = run(small + " --set sample.file=" + (dir / "s.txt").string() +
+                             " --set sample.file_hash=0000000000000000 --steps 100 --out " + out.string());
+  CHECK(wrong_hash.status == 1);
+  CHECK(wrong_hash.err.find("has changed") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  const Run bad_hash = run(small + " --set sample.file=" + (dir / "s.txt").string() +
+                           " --set sample.file_hash=abc --steps 100 --out " + out.string());
+  CHECK(bad_hash.status == 2);
+  CHECK(bad_hash.err.find("--set: sample.file_hash: expected") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("gouge-shear: --resume refuses a sample file that changed since the run started") {
+  const fs::path dir = work / "sample_file_resume";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "s.txt", out = dir / "run";
+  REQUIRE(run_sample("--nx 8 --ny 8 --seed 2 --out " + file.string()).status == 0);
+  const std::string original = slurp(file);
+  REQUIRE(run(small + " --set sample.file=" + file.string() + " --steps 2000 --out " + out.string()).status == 0);
+  const auto before = tree(out);
+
+  // another sample of the same size, same name
+  REQUIRE(run_sample("--nx 8 --ny 8 --seed 3 --out " + file.string()).status == 0);
+  REQUIRE(slurp(file) != original);
+  const Run changed = run("--resume " + out.string() + " --steps 4000");
+  CHECK(changed.status == 1);
+  CHECK(changed.err.find(file.string() + " has changed") != std::string::npos);
+  CHECK(tree(out) == before);  // nothing written
+
+  fs::remove(file);
+  const Run gone = run("--resume " + out.string() + " --steps 4000");
+  CHECK(gone.status == 1);
+  CHECK(gone.err.find(file.string() + ": no such file") != std::string::npos);
+  CHECK(tree(out) == before);
+
+  std::ofstream(file, std::ios::binary) << original;  // the file the run started from: resumes
+  const Run resumed = run("--resume " + out.string() + " --steps 4000");
+  INFO(resumed.err);
+  CHECK(resumed.status == 0);
+  CHECK(read_table(out / "timeseries.csv").rows.size() == 4000 / 20);
 }

@@ -3,7 +3,8 @@
 /// The configuration of a shear experiment: the one parameter model of the project.
 ///
 /// Each TOML table is one plain struct, and each struct is the library's own type where one
-/// exists: [sample] is sample::SampleOptions, [material] is gouge::MaterialParameters (the
+/// exists: [sample] is sample::SampleOptions (plus the sample file keys, SampleConfig),
+/// [material] is gouge::MaterialParameters (the
 /// particles' density and the default law), [run] the time stepping and driving, [output] and
 /// [events] the experiment's. simulation_parameters() (experiment/experiment.hpp) is the one
 /// mapping to a Simulation. A user's law adds its own numeric keys in a [law] table (LawKey).
@@ -54,6 +55,23 @@ enum class GearC0 { three_sixteenths, three_twentieths };
 /// affine profile γ̇(y − y_mid).
 enum class K0Method { profile, affine };
 using io::VtkEncoding;  ///< encoding of the VTK XML snapshots (io/vtk.hpp)
+
+/// [sample]: the generator's options, or a sample file written by gouge-sample.
+///
+/// With `file` empty the sample is sample::generate() of the options. With a file, the sample is
+/// the file's (sample::read_sample()) and the generator options are ignored (they stay in
+/// config.toml with their values, unused). A relative `file` is resolved when the configuration
+/// is read: against the directory of the TOML file (load_config), against the current directory
+/// on `--set` (apply_overrides); config.toml records the absolute path. `file_hash` is the FNV-1a
+/// 64 hash of the file's bytes as 16 hex digits: resolve_sample_file() fills it in, make_sample()
+/// refuses a file whose bytes no longer match it, so a changed file cannot be resumed.
+struct SampleConfig : sample::SampleOptions {
+  std::string file;       ///< sample file (gouge-sample --out); empty = generate from the options
+  std::string file_hash;  ///< FNV-1a 64 of the file's bytes, 16 lowercase hex digits; empty = not yet known
+
+  /// Field-wise equality.
+  friend bool operator==(const SampleConfig&, const SampleConfig&) = default;
+};
 
 /// [run]: time stepping and driving.
 struct RunConfig {
@@ -126,7 +144,7 @@ struct LawConfig {
 
 /// A complete experiment.
 struct ExperimentConfig {
-  sample::SampleOptions sample;  ///< [sample]
+  SampleConfig sample;           ///< [sample]
   MaterialParameters material;   ///< [material]
   RunConfig run;                 ///< [run]
   OutputConfig output;           ///< [output]
@@ -174,6 +192,23 @@ void validate(const ExperimentConfig& config, std::string_view source_name);
 
 /// The fully resolved configuration as one JSON object {"sample": {...}, ...}.
 [[nodiscard]] std::string to_json(const ExperimentConfig& config);
+
+/// The hash that sample.file_hash records: FNV-1a 64 of `bytes` as 16 lowercase hex digits.
+[[nodiscard]] std::string sample_file_hash(std::string_view bytes);
+
+/// Records the hash of sample.file in sample.file_hash when it is empty, or checks it when it is
+/// set (a configuration copied from a run, or DIR/config.toml on --resume). Nothing to do when
+/// sample.file is empty. Throws io::IoError naming the file when it cannot be read or is not a
+/// regular file, and when its bytes do not match a recorded hash. The command line calls it once
+/// the configuration is complete, before anything is written.
+void resolve_sample_file(ExperimentConfig& config);
+
+/// The sample of an experiment: sample::generate(config.sample) when sample.file is empty, else
+/// the file parsed and validated as sample::read_sample() does, from the same bytes whose hash is
+/// checked against sample.file_hash (when set). Throws io::IoError (unreadable file, hash
+/// mismatch), std::runtime_error "FILE:LINE: what" (malformed file) or std::invalid_argument (bad
+/// generator options).
+[[nodiscard]] sample::Sample make_sample(const ExperimentConfig& config);
 
 /// Total number of steps: run.steps when > 0, else round(strain / (γ̇ Δt)).
 [[nodiscard]] std::uint64_t total_steps(const ExperimentConfig& config) noexcept;

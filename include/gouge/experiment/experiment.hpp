@@ -433,7 +433,7 @@ class Driver {
 /// io::ArchiveError. `program` names the program in messages.
 template <LawSpec Spec>
 int run(const Request& request, const Spec& spec, const std::string& program = "gouge-shear") {
-  const sample::Sample s = sample::generate(request.config.sample);
+  const sample::Sample s = make_sample(request.config);
   return with_integrator(request.config.run.integrator, [&]<class Integ>(std::type_identity<Integ>) {
     detail::Driver<Spec, Integ> d(request, spec, s, program);
     return d.run();

@@ -102,6 +102,10 @@ void write_sample(const Sample& sample, const std::filesystem::path& path);
 /// 0 ≤ y ≤ height or not narrower than the period, or that overlaps another one (area above 10⁻¹² of the smaller).
 [[nodiscard]] Sample read_sample(const std::filesystem::path& path);
 
+/// read_sample() on a text already in memory; `name` stands for the file in messages
+/// ("name:line: what was expected").
+[[nodiscard]] Sample parse_sample(std::string_view text, std::string_view name);
+
 /// Why a sample is not valid (same checks as read_sample after parsing), or empty when it is.
 /// The message names the offending particle by its index.
 [[nodiscard]] std::string validation_problem(const Sample& sample);
