@@ -1,7 +1,7 @@
 // The simulation against analytic results: collisions, δ, Coulomb plateau, conservation laws,
 // guards, determinism and exact checkpoints.
+#include <gouge/io/archive.hpp>
 #include <gouge/sample/sample.hpp>
-#include <gouge/sim/archive.hpp>
 #include <gouge/sim/simulation.hpp>
 
 #include <catch2/catch.hpp>
@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -337,6 +339,54 @@ TEST_CASE("NaN and containment stop the step with the particle ids", "[sim][guar
   }
 }
 
+TEST_CASE("a state the neighbour list cannot take stops the step with a SimulationError", "[sim][guard]") {
+  // huge or infinite velocities: the predicted positions fail VerletList::build's input checks,
+  // which the step reports as its SimulationError (the driver then saves the failed state)
+  Sample s;
+  s.width = 40.0;
+  s.height = 4.0;
+  s.cells.push_back(rectangle(10.0, 2.0, 1.0, 1.0));
+  s.cells.push_back(rectangle(12.0, 2.0, 1.0, 1.0));
+  s.cells.push_back(rectangle(20.0, 2.0, 1.0, 1.0));
+  s.kinds = {Kind::bulk, Kind::bulk, Kind::bulk};
+  const auto failure = [&](const gouge::Vec2& v, std::uint32_t particle) {
+    gouge::Simulation<> sim(s, {});
+    sim.run(3);
+    sim.set_velocity(particle, v, 0.0);
+    try {
+      sim.step();
+    } catch (const gouge::SimulationError& e) {
+      CHECK(sim.steps() == 3);  // the failed step is not counted
+      return e;
+    }
+    FAIL("no SimulationError");
+    throw std::logic_error("unreachable");
+  };
+  SECTION("x beyond 10^9 periods") {
+    const gouge::SimulationError e = failure({1e300, 0.0}, 1);
+    CHECK(e.kind() == gouge::SimulationError::Kind::out_of_range);
+    CHECK(e.step() == 4);
+    CHECK(e.particles() == std::vector<std::uint32_t>{1});
+    CHECK_THAT(e.what(), Catch::StartsWith("step 4: ") && Catch::Contains("neighbour grid") &&
+                             Catch::Contains("particle(s) 1 at (5e+297, 2) m") && Catch::Contains("10^9 periods"));
+  }
+  SECTION("an infinite position") {
+    const gouge::SimulationError e = failure({0.0, -std::numeric_limits<double>::infinity()}, 2);
+    CHECK(e.kind() == gouge::SimulationError::Kind::non_finite);
+    CHECK(e.step() == 4);
+    CHECK(e.particles() == std::vector<std::uint32_t>{2});
+    CHECK_THAT(e.what(), Catch::StartsWith("step 4: ") && Catch::Contains("2 at (20, -inf) m"));
+  }
+  SECTION("a spread over 2^24 interaction ranges in y") {
+    const gouge::SimulationError e = failure({0.0, 1e12}, 0);
+    CHECK(e.kind() == gouge::SimulationError::Kind::out_of_range);
+    CHECK(e.step() == 4);
+    CHECK(e.particles() == std::vector<std::uint32_t>{1, 0});  // the lowest, then the highest
+    CHECK_THAT(e.what(), Catch::StartsWith("step 4: ") && Catch::Contains("spread over") &&
+                             Catch::Contains("2^24 interaction ranges"));
+  }
+}
+
 TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no NaN", "[sim][shear]",
                    gouge::Gear5, gouge::VelocityVerlet) {
   const Sample s = gouge::sample::generate({});
@@ -351,12 +401,12 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   CHECK(trajectory_hash(a) == trajectory_hash(b));
 
   // checkpoint after 600 steps, restore into a fresh simulation, continue both
-  gouge::MemoryWriter w;
+  gouge::io::BinaryWriter w("test state", 1);
   a.serialize(w);
   Sim c(s, p);
-  gouge::MemoryReader r(w.bytes());
+  gouge::io::BinaryReader r(w.bytes(), "a.bin", "test state", 1);
   c.serialize(r);
-  CHECK(r.done());
+  CHECK_NOTHROW(r.finish());
   a.run(400 * per);
   c.run(400 * per);
   CHECK(trajectory_hash(a) == trajectory_hash(c));
@@ -376,7 +426,7 @@ TEMPLATE_TEST_CASE("sheared 16x16 sample: deterministic, exact checkpoints, no N
   small.nx = 8;
   small.ny = 8;
   Sim d(gouge::sample::generate(small), p);
-  gouge::MemoryReader r2(w.bytes());
+  gouge::io::BinaryReader r2(w.bytes(), "a.bin", "test state", 1);
   CHECK_THROWS_WITH(d.serialize(r2), Catch::Contains("does not fit"));
 }
 
@@ -403,9 +453,9 @@ TEST_CASE("the separations kept between steps change nothing: forgetting them ev
   for (int k = 0; k < 400 && same; ++k) {
     a.step();
     b.step();
-    gouge::MemoryWriter w;
+    gouge::io::BinaryWriter w("test state", 1);
     b.serialize(w);
-    gouge::MemoryReader r(w.bytes());
+    gouge::io::BinaryReader r(w.bytes(), "b.bin", "test state", 1);
     b.serialize(r);
     same = trajectory_hash(a) == trajectory_hash(b) && record_bits(a) == record_bits(b);
   }

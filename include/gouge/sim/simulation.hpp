@@ -10,7 +10,8 @@
 ///      found then, skipped while the pair was apart along it by more than its vertices have moved
 ///      since; then overlap()); the law gives the force and the new history of each contact;
 ///      forces, torques and wall loads are accumulated;
-///   5. a non-finite value or a containment stops the step with a SimulationError;
+///   5. a non-finite value, a position the neighbour grid cannot index (step 2) or a containment
+///      stops the step with a SimulationError;
 ///   6. the integrator corrects with the accelerations; the walls are put on their lines again.
 /// Nothing in the loop allocates (after the first steps) or calls a virtual function.
 ///
@@ -28,9 +29,9 @@
 #include <gouge/integrate/integrator.hpp>
 #include <gouge/integrate/time_step.hpp>
 #include <gouge/integrate/verlet.hpp>
+#include <gouge/io/archive.hpp>
 #include <gouge/neighbor/verlet_list.hpp>
 #include <gouge/sample/sample.hpp>
-#include <gouge/sim/archive.hpp>
 #include <gouge/sim/error.hpp>
 #include <gouge/sim/observables.hpp>
 #include <gouge/sim/parameters.hpp>
@@ -112,14 +113,20 @@ class Simulation {
       : Simulation(sample, params, make_default_law(params.material, 0.5 * mean_bulk_mass(sample, params.material.density))) {}
 
   /// Advances one time step. Throws SimulationError (see error.hpp) when the step produces a
-  /// non-finite value or a containment.
+  /// non-finite value, a position out of the neighbour grid's range or a containment.
   void step() {
     PhaseClock clock(timing_);
     integ_.predict();
     const double t = static_cast<double>(step_ + 1) * params_.dt;
     impose_walls(t);
     clock.lap(times_.integration);
-    if (list_.needs_rebuild(neighbor_input())) rebuild();
+    if (list_.needs_rebuild(neighbor_input())) {
+      try {
+        rebuild();
+      } catch (const NeighborInputError& e) {
+        report_neighbor_input(e);
+      }
+    }
     clock.lap(times_.neighbors);
     update_world();
     clock.lap(times_.vertices);
@@ -334,8 +341,10 @@ class Simulation {
 
   // ---- checkpoints --------------------------------------------------------------------------
 
-  /// Visits every piece of state (archive.hpp protocol). Restoring into a Simulation built from
-  /// the same sample and parameters makes the continued run bit-identical to the uninterrupted one.
+  /// Visits every piece of state as named entries, `ar("sim.step", step)` (io/archive.hpp:
+  /// io::BinaryWriter writes, io::BinaryReader restores, from a file or from bytes in memory).
+  /// Restoring into a Simulation built from the same sample and parameters makes the continued
+  /// run bit-identical to the uninterrupted one.
   /// A restored state is checked before use (sizes, indices, pair list, finite values, step count
   /// against the wall positions), so that no input, however crafted, reads out of bounds: on any
   /// problem it throws std::runtime_error naming the entry ("does not fit" for another sample)
@@ -343,13 +352,13 @@ class Simulation {
   template <class Archive>
   void serialize(Archive& ar) {
     if constexpr (detail::restoring_archive<Archive>) {
-      MemoryWriter backup;
+      io::BinaryWriter backup(backup_kind, 1);
       visit_state(backup);
       try {
         visit_state(ar);
         validate_restored();
       } catch (...) {
-        MemoryReader previous(backup.bytes());
+        io::BinaryReader previous(backup.bytes(), "the state before the restore", backup_kind, 1);
         visit_state(previous);
         reset_pair_cache();
         update_world();
@@ -365,6 +374,8 @@ class Simulation {
  private:
   /// The largest step count a checkpoint may hold: 2^53, where step × Δt stops being exact.
   static constexpr std::uint64_t max_checkpoint_steps = std::uint64_t{1} << 53;
+  /// Kind of the in-memory archive that keeps the state while a restore is tried.
+  static constexpr const char* backup_kind = "gouge::Simulation state";
 
   /// Forwards the integrator's entries and checks, when restoring, that each is an array of
   /// 3 n finite values (the integrators check nothing themselves).
@@ -848,6 +859,15 @@ class Simulation {
     throw SimulationError(SimulationError::Kind::non_finite, step_ + 1, bad,
                           "step " + std::to_string(step_ + 1) + ": non-finite position, velocity or force of particle(s) " +
                               list);
+  }
+
+  /// A predicted configuration that the neighbour list cannot take (huge or infinite velocities):
+  /// the SimulationError of this step.
+  [[noreturn]] void report_neighbor_input(const NeighborInputError& e) const {
+    throw SimulationError(e.non_finite() ? SimulationError::Kind::non_finite : SimulationError::Kind::out_of_range,
+                          step_ + 1, e.particles(),
+                          "step " + std::to_string(step_ + 1) + ": the predicted positions cannot be put on the " +
+                              "neighbour grid: " + e.what());
   }
 
   [[nodiscard]] double affine_velocity(double y) const noexcept {
