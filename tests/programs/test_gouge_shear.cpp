@@ -186,6 +186,23 @@ TEST_CASE("gouge-shear: a short run writes every output, consistent with the bat
   }
 }
 
+TEST_CASE("gouge-shear: the output cadence changes no event (detection samples every step)") {
+  std::string events[2];
+  const int every[2] = {10, 400};
+  for (int i = 0; i < 2; ++i) {
+    const fs::path dir = work / ("cadence_" + std::to_string(every[i]));
+    fs::remove_all(dir);
+    const Run r = run(small + " --set events.baseline_window=2 --set events.baseline_quantile=0.3 --set output.timeseries_every=" +
+                      std::to_string(every[i]) + " --steps 8000 --out " + dir.string());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    events[i] = slurp(dir / "events.csv");
+    CHECK(read_table(dir / "timeseries.csv").rows.size() == static_cast<std::size_t>(8000 / every[i]));
+  }
+  CHECK(std::count(events[0].begin(), events[0].end(), '\n') >= 5);  // header, units and at least 3 events
+  CHECK(events[0] == events[1]);
+}
+
 TEST_CASE("gouge-shear: configuration errors name the key, exit non-zero and write nothing") {
   const fs::path dir = work / "never";
   fs::remove_all(dir);
