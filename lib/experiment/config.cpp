@@ -414,6 +414,24 @@ const std::vector<Field>& base_schema() {
           "run.skin", "-", "Verlet-list skin in units of the mean cell size l (speed only)",
           Range{0.0, true, 10.0, false, "a skin above 10 cells lists far more pairs than it saves rebuilds"},
           [](auto& c) -> auto& { return c.run.skin; }),
+      Field{"run.memory_limit_gb", "GB",
+            "memory a run may use (10^9 bytes), checked against 5.3 MB + 4.5 kB per particle, or \"machine\" "
+            "(its physical memory)",
+            Kind::number_or_name,
+            [](ExperimentConfig& c, const Value& v) {
+              if (const auto* s = std::get_if<std::string>(&v)) {
+                if (*s != "machine")
+                  throw FieldError{fmt::format("expected a number of GB or \"machine\", got {}", quote(*s))};
+                c.run.memory_limit_gb.reset();
+                return;
+              }
+              const double x = as_number(v);
+              Range{0.0, true, 1e9, false, "10^9 GB is an exabyte"}.check(x);
+              c.run.memory_limit_gb = x;
+            },
+            [](const ExperimentConfig& c) {
+              return c.run.memory_limit_gb ? format_number(*c.run.memory_limit_gb) : quote("machine");
+            }},
       choice(
           "run.time_step_check",
           "\"on\": refuse a run.dt above the time-step rule's bound; \"off\": run it with a warning (convergence "
@@ -596,10 +614,9 @@ Value parse_value_text(std::string_view text, Kind kind) {
 /// The least sample.nx that the simulation accepts for an isotropic sample (validate_impl).
 constexpr int min_nx = 5;
 
-/// Peak memory of a run of an nx × ny sample (bytes), from two measured runs (see validate_impl).
-double run_memory_bytes(int nx, int ny) noexcept {
-  return 5.3e6 + 4.5e3 * static_cast<double>(nx) * static_cast<double>(ny);
-}
+/// Peak memory of a run of a sample of `cells` particles (bytes), from two measured runs (see
+/// validate_impl).
+double run_memory_bytes(double cells) noexcept { return 5.3e6 + 4.5e3 * cells; }
 
 /// The machine's physical memory (bytes), 0 when unknown.
 double physical_memory_bytes() noexcept {
@@ -675,13 +692,11 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
   bounded("material.density", c.material.density, 1e-30, 1e30, "kg/m^2", "masses, contact times and energies");
   bounded("material.kn", c.material.kn, 1e-30, 1e30, "N/m", "contact times, forces and energies");
   // memory: gouge-shear's peak RSS measured (/usr/bin/time -v, 2 steps, docs/io.md) at 128x128
-  // (77.7 MB) and 256x256 (295 MB): 5.3 MB + 4.5 kB per lattice cell
-  if (const double need = run_memory_bytes(c.sample.nx, c.sample.ny), have = physical_memory_bytes();
-      generated && have > 0 && need > have) {
-    fail(c.sample.nx >= c.sample.ny ? "sample.nx" : "sample.ny",
-         fmt::format("sample.nx x sample.ny = {} x {} cells would need about {:.3g} GB (4.5 kB per cell), more than "
-                     "the {:.3g} GB of memory of this machine",
-                     c.sample.nx, c.sample.ny, need / 1e9, have / 1e9));
+  // (77.7 MB) and 256x256 (295 MB): 5.3 MB + 4.5 kB per lattice cell (a sample file: make_sample)
+  if (generated) {
+    if (const std::string why = memory_problem(c, static_cast<double>(c.sample.nx) * c.sample.ny); !why.empty())
+      fail(c.sample.nx >= c.sample.ny ? "sample.nx" : "sample.ny",
+           fmt::format("sample.nx x sample.ny = {} x {} cells {}", c.sample.nx, c.sample.ny, why));
   }
   if (generated && c.events.profile_bins > c.sample.ny) {
     fail("events.profile_bins", fmt::format("{} bins exceed sample.ny = {} rows", c.events.profile_bins, c.sample.ny));
@@ -689,6 +704,21 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
 }
 
 }  // namespace
+
+std::string memory_problem(const ExperimentConfig& c, double particles) {
+  const double need = run_memory_bytes(particles);
+  if (c.run.memory_limit_gb) {
+    const double limit = *c.run.memory_limit_gb * 1e9;
+    if (!(need > limit)) return {};
+    return fmt::format("would need about {:.3g} GB (4.5 kB per cell), more than run.memory_limit_gb = {:g} GB",
+                       need / 1e9, *c.run.memory_limit_gb);
+  }
+  const double have = physical_memory_bytes();
+  if (!(have > 0 && need > have)) return {};
+  return fmt::format("would need about {:.3g} GB (4.5 kB per cell), more than the {:.3g} GB of memory of this "
+                     "machine (run.memory_limit_gb = N runs it within N GB, e.g. with swap)",
+                     need / 1e9, have / 1e9);
+}
 
 std::uint64_t total_steps(const ExperimentConfig& c) noexcept {
   if (c.run.steps > 0) return c.run.steps;

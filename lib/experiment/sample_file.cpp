@@ -63,11 +63,17 @@ sample::Sample make_sample(const ExperimentConfig& config) {
   if (config.sample.file.empty()) return sample::generate(config.sample);
   const std::string bytes = read_sample_file(config.sample.file);
   check_hash(config, bytes);
+  sample::Sample s;
   try {
-    return sample::parse_sample(bytes, config.sample.file);
+    s = sample::parse_sample(bytes, config.sample.file);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(fmt::format("sample.file: {}", e.what()));  // "FILE:LINE: what"
   }
+  // the memory rule of a generated sample's nx x ny (validate()), for the file's particles
+  if (const std::string why = memory_problem(config, static_cast<double>(s.cells.size())); !why.empty())
+    throw std::invalid_argument(
+        fmt::format("sample.file: {}: {} particles {}", config.sample.file, s.cells.size(), why));
+  return s;
 }
 
 }  // namespace gouge::experiment

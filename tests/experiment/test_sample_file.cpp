@@ -181,3 +181,16 @@ TEST_CASE("a missing, unreadable, changed or malformed sample file is refused wi
   CHECK_THROWS_AS(make_sample(c), std::runtime_error);
   CHECK_THROWS_WITH(make_sample(c), Contains("sample.file: " + c.sample.file + ":3: expected 'height"));
 }
+
+TEST_CASE("the memory rule applies to a sample file's particles", "[experiment][sample_file]") {
+  const fs::path dir = scratch("sample_file_memory");
+  gouge::sample::write_sample(gouge::sample::generate(small_options()), dir / "s.txt");  // 30 particles
+  ExperimentConfig c;
+  c.sample.file = (dir / "s.txt").string();
+  c.run.memory_limit_gb = 0.005;  // 5.3 MB + 30 x 4.5 kB = 5.4 MB
+  CHECK_THROWS_AS(make_sample(c), std::invalid_argument);
+  CHECK_THROWS_WITH(make_sample(c), Contains("sample.file: " + c.sample.file + ": 30 particles would need about 0.0054") &&
+                                        Contains("more than run.memory_limit_gb = 0.005 GB"));
+  c.run.memory_limit_gb = 0.006;
+  CHECK(make_sample(c).cells.size() == 30);
+}

@@ -72,6 +72,34 @@ TEST_CASE("a sample too large for this machine's memory is refused with the figu
   CHECK_NOTHROW(parse_config("[sample]\nnx = 64\nny = 64\n", "a.toml"));
 }
 
+TEST_CASE("run.memory_limit_gb replaces the machine's memory as the cap", "[config][values]") {
+  CHECK_FALSE(ExperimentConfig{}.run.memory_limit_gb.has_value());  // default: the machine
+  CHECK_THAT(to_toml(ExperimentConfig{}), Contains("memory_limit_gb          = \"machine\""));
+  // 64 x 64 cells: about 23.7 MB, refused below it and accepted above it, on any machine
+  CHECK_THAT(parse_error("[sample]\nnx = 64\nny = 64\n[run]\nmemory_limit_gb = 0.02\n"),
+             Contains("exp.toml:2: sample.nx: sample.nx x sample.ny = 64 x 64 cells would need about 0.0237 GB (4.5 "
+                      "kB per cell), more than run.memory_limit_gb = 0.02 GB"));
+  CHECK_THAT(parse_error("[sample]\nnx = 16\nny = 80\n[run]\nmemory_limit_gb = 0.006\n"),
+             Contains("exp.toml:3: sample.ny: sample.nx x sample.ny = 16 x 80 cells would need about 0.0111 GB"));
+  ExperimentConfig c = parse_config("[sample]\nnx = 64\nny = 64\n[run]\nmemory_limit_gb = 0.03\n", "a.toml");
+  REQUIRE(c.run.memory_limit_gb.has_value());
+  CHECK(*c.run.memory_limit_gb == 0.03);
+  CHECK(parse_config(to_toml(c), "resolved.toml") == c);
+  // raised: the 75.5 GB sample is accepted whatever this machine has
+  c = parse_config("[sample]\nnx = 4096\nny = 4096\n[run]\nmemory_limit_gb = 80\n", "a.toml");
+  CHECK(c.sample.nx == 4096);
+  CHECK(memory_problem(c, 4096.0 * 4096.0).empty());
+  CHECK_THAT(memory_problem(c, 2.0 * 4096.0 * 4096.0), Contains("151 GB") && Contains("run.memory_limit_gb = 80 GB"));
+  // and back to the machine on --set
+  apply_overrides(c, std::vector<std::string>{"sample.nx=64", "sample.ny=64", "run.memory_limit_gb=machine"});
+  CHECK_FALSE(c.run.memory_limit_gb.has_value());
+  CHECK(c.sample.nx == 64);
+  CHECK_THAT(parse_error("[run]\nmemory_limit_gb = 0\n"), Contains("exp.toml:2: run.memory_limit_gb: expected a value > 0"));
+  CHECK_THAT(parse_error("[run]\nmemory_limit_gb = \"lots\"\n"),
+             Contains("run.memory_limit_gb: expected a number of GB or \"machine\", got \"lots\""));
+  CHECK_THAT(overrides_error({"run.memory_limit_gb=-1"}), Contains("--set: run.memory_limit_gb: expected a value > 0"));
+}
+
 TEST_CASE("spacing, density and stiffness keep the derived numbers finite", "[config][values]") {
   CHECK_THAT(parse_error("[sample]\nspacing = 1e-300\n"),
              Contains("exp.toml:2: sample.spacing: 1e-300 m is outside [1e-09, 1e+09] m: masses, inertias and contact "

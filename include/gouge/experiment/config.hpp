@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -88,6 +89,9 @@ struct RunConfig {
   /// Refuse a Δt above the time-step rule's bound (integrate/time_step.hpp); false runs it anyway,
   /// with a warning: for convergence studies that must show what the rule prevents.
   bool check_time_step = true;
+  /// The memory a run may need (GB = 10^9 bytes), against which the estimate of 5.3 MB + 4.5 kB
+  /// per particle is checked before the run; empty = the machine's physical memory.
+  std::optional<double> memory_limit_gb;
 
   /// Field-wise equality.
   friend bool operator==(const RunConfig&, const RunConfig&) = default;
@@ -209,6 +213,11 @@ void resolve_sample_file(ExperimentConfig& config);
 /// mismatch), std::runtime_error "FILE:LINE: what" (malformed file) or std::invalid_argument (bad
 /// generator options).
 [[nodiscard]] sample::Sample make_sample(const ExperimentConfig& config);
+
+/// The memory rule for a sample of `particles` particles: empty when a run fits in
+/// run.memory_limit_gb (or, when that is empty, in the machine's physical memory; no limit when
+/// that is unknown), else the message (estimate, limit, and the key that raises it).
+[[nodiscard]] std::string memory_problem(const ExperimentConfig& config, double particles);
 
 /// Total number of steps: run.steps when > 0, else round(strain / (γ̇ Δt)).
 [[nodiscard]] std::uint64_t total_steps(const ExperimentConfig& config) noexcept;
