@@ -303,17 +303,16 @@ const std::vector<Field>& base_schema() {
                         },
                         [](const ExperimentConfig& c) { return toml_string(c.sample.file); }},
                   [](ExperimentConfig& c) { c.sample.file_hash.clear(); }),  // a new file, a new hash
-      Field{"sample.file_hash", "-",
-            "FNV-1a 64 hash of sample.file (16 hex digits), written by the program and checked on every run",
-            Kind::text,
-            [](ExperimentConfig& c, const Value& v) {
-              const std::string& h = as_string(v);
-              if (!h.empty() && (h.size() != 16 || h.find_first_not_of("0123456789abcdef") != std::string::npos))
-                throw FieldError{fmt::format("expected \"\" or 16 lowercase hexadecimal digits, got {}",
-                                             toml_string(h))};
-              c.sample.file_hash = h;
-            },
-            [](const ExperimentConfig& c) { return toml_string(c.sample.file_hash); }},
+      Field{
+          "sample.file_hash", "-",
+          "FNV-1a 64 hash of sample.file (16 hex digits), written by the program and checked on every run", Kind::text,
+          [](ExperimentConfig& c, const Value& v) {
+            const std::string& h = as_string(v);
+            if (!h.empty() && (h.size() != 16 || h.find_first_not_of("0123456789abcdef") != std::string::npos))
+              throw FieldError{fmt::format("expected \"\" or 16 lowercase hexadecimal digits, got {}", toml_string(h))};
+            c.sample.file_hash = h;
+          },
+          [](const ExperimentConfig& c) { return toml_string(c.sample.file_hash); }},
 
       number(
           "material.density", "kg/m^2", "areal density rho", positive,
@@ -715,9 +714,10 @@ std::string memory_problem(const ExperimentConfig& c, double particles) {
   }
   const double have = physical_memory_bytes();
   if (!(have > 0 && need > have)) return {};
-  return fmt::format("would need about {:.3g} GB (4.5 kB per cell), more than the {:.3g} GB of memory of this "
-                     "machine (run.memory_limit_gb = N runs it within N GB, e.g. with swap)",
-                     need / 1e9, have / 1e9);
+  return fmt::format(
+      "would need about {:.3g} GB (4.5 kB per cell), more than the {:.3g} GB of memory of this "
+      "machine (run.memory_limit_gb = N runs it within N GB, e.g. with swap)",
+      need / 1e9, have / 1e9);
 }
 
 std::uint64_t total_steps(const ExperimentConfig& c) noexcept {
@@ -783,7 +783,7 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
     } else {
       throw ConfigError(source, name, line_of(*node),
                         fmt::format("expected {}, got a TOML {}",
-                                    f->kind == Kind::integer                               ? "an integer"
+                                    f->kind == Kind::integer                           ? "an integer"
                                     : f->kind == Kind::choice || f->kind == Kind::text ? "a string"
                                                                                        : "a number",
                                     toml_type_name(*node)));
@@ -832,7 +832,9 @@ ExperimentConfig load_config(const std::filesystem::path& path, std::span<const 
   // a relative sample.file names a file beside the configuration file
   if (const std::filesystem::path file(c.sample.file); !c.sample.file.empty() && file.is_relative()) {
     const std::filesystem::path dir = std::filesystem::absolute(path, ec).parent_path();
-    if (ec) throw ConfigError(path.string(), "sample.file", 0, fmt::format("cannot resolve {}: {}", c.sample.file, ec.message()));
+    if (ec)
+      throw ConfigError(path.string(), "sample.file", 0,
+                        fmt::format("cannot resolve {}: {}", c.sample.file, ec.message()));
     c.sample.file = (dir / file).lexically_normal().string();
   }
   return c;
@@ -873,7 +875,8 @@ void apply_overrides(ExperimentConfig& config, std::span<const std::string> assi
         name == "sample.file" && !updated.sample.file.empty() && file.is_relative()) {
       std::error_code ec;
       updated.sample.file = std::filesystem::absolute(file, ec).lexically_normal().string();
-      if (ec) throw ConfigError(source, name, 0, fmt::format("cannot make {} absolute: {}", file.string(), ec.message()));
+      if (ec)
+        throw ConfigError(source, name, 0, fmt::format("cannot make {} absolute: {}", file.string(), ec.message()));
     }
     resolve(updated);
   }

@@ -21,9 +21,7 @@ namespace {
 
 /// The bytes of sample.file; io::IoError naming the key and the file when it cannot be read.
 std::string read_sample_file(const std::string& file) {
-  const auto fail = [&](const std::string& why) {
-    throw io::IoError(fmt::format("sample.file: {}: {}", file, why));
-  };
+  const auto fail = [&](const std::string& why) { throw io::IoError(fmt::format("sample.file: {}: {}", file, why)); };
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (ec || !std::filesystem::exists(status)) fail("no such file (a sample file written by gouge-sample --out)");
@@ -42,7 +40,8 @@ void check_hash(const ExperimentConfig& c, const std::string& bytes) {
   if (const std::string h = sample_file_hash(bytes); h != c.sample.file_hash)
     throw io::IoError(fmt::format(
         "sample.file: {} has changed: its FNV-1a 64 hash is {}, the configuration records sample.file_hash = \"{}\" "
-        "(the file the run was started from; on a fresh run, set sample.file_hash = \"\" to take the file as it is now)",
+        "(the file the run was started from; on a fresh run, set sample.file_hash = \"\" to take the file as it is "
+        "now)",
         c.sample.file, h, c.sample.file_hash));
 }
 

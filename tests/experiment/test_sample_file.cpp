@@ -50,7 +50,8 @@ std::string slurp(const fs::path& p) {
 
 /// Same cells (bit for bit), kinds and box.
 bool same(const gouge::sample::Sample& a, const gouge::sample::Sample& b) {
-  if (a.width != b.width || a.height != b.height || a.kinds != b.kinds || a.cells.size() != b.cells.size()) return false;
+  if (a.width != b.width || a.height != b.height || a.kinds != b.kinds || a.cells.size() != b.cells.size())
+    return false;
   for (std::size_t k = 0; k < a.cells.size(); ++k) {
     if (a.cells[k].size() != b.cells[k].size()) return false;
     for (int v = 0; v < a.cells[k].size(); ++v)
@@ -189,8 +190,9 @@ TEST_CASE("the memory rule applies to a sample file's particles", "[experiment][
   c.sample.file = (dir / "s.txt").string();
   c.run.memory_limit_gb = 0.005;  // 5.3 MB + 30 x 4.5 kB = 5.4 MB
   CHECK_THROWS_AS(make_sample(c), std::invalid_argument);
-  CHECK_THROWS_WITH(make_sample(c), Contains("sample.file: " + c.sample.file + ": 30 particles would need about 0.0054") &&
-                                        Contains("more than run.memory_limit_gb = 0.005 GB"));
+  CHECK_THROWS_WITH(make_sample(c),
+                    Contains("sample.file: " + c.sample.file + ": 30 particles would need about 0.0054") &&
+                        Contains("more than run.memory_limit_gb = 0.005 GB"));
   c.run.memory_limit_gb = 0.006;
   CHECK(make_sample(c).cells.size() == 30);
 }

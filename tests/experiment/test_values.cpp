@@ -94,7 +94,8 @@ TEST_CASE("run.memory_limit_gb replaces the machine's memory as the cap", "[conf
   apply_overrides(c, std::vector<std::string>{"sample.nx=64", "sample.ny=64", "run.memory_limit_gb=machine"});
   CHECK_FALSE(c.run.memory_limit_gb.has_value());
   CHECK(c.sample.nx == 64);
-  CHECK_THAT(parse_error("[run]\nmemory_limit_gb = 0\n"), Contains("exp.toml:2: run.memory_limit_gb: expected a value > 0"));
+  CHECK_THAT(parse_error("[run]\nmemory_limit_gb = 0\n"),
+             Contains("exp.toml:2: run.memory_limit_gb: expected a value > 0"));
   CHECK_THAT(parse_error("[run]\nmemory_limit_gb = \"lots\"\n"),
              Contains("run.memory_limit_gb: expected a number of GB or \"machine\", got \"lots\""));
   CHECK_THAT(overrides_error({"run.memory_limit_gb=-1"}), Contains("--set: run.memory_limit_gb: expected a value > 0"));

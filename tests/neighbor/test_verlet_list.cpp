@@ -140,7 +140,8 @@ TEST_CASE("Verlet list refuses positions it cannot grid with NeighborInputError,
   gouge::NeighborInputError e = refused(c);
   CHECK(e.non_finite());
   CHECK(e.particles() == std::vector<std::uint32_t>{3, 9, 20});
-  CHECK_THAT(e.what(), Catch::Contains("3 at (nan,") && Catch::Contains(", inf) m") && Catch::Contains("20 at (2.4e+11"));
+  CHECK_THAT(e.what(),
+             Catch::Contains("3 at (nan,") && Catch::Contains(", inf) m") && Catch::Contains("20 at (2.4e+11"));
   c = good;
   c.x[20] = -2e10 * 12.0;
   e = refused(c);

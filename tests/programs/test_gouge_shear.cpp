@@ -420,7 +420,8 @@ TEST_CASE("gouge-shear: sample.file runs a gouge-sample file exactly as the gene
   // from --set with a path relative to the current directory
   const fs::path relative = fs::relative(dir / "s.txt", fs::current_path());
   REQUIRE(relative.is_relative());
-  const Run from_set = run(small + " --set sample.file=" + relative.string() + steps + " --out " + (dir / "set").string());
+  const Run from_set =
+      run(small + " --set sample.file=" + relative.string() + steps + " --out " + (dir / "set").string());
   INFO(from_set.err);
   REQUIRE(from_set.status == 0);
 
@@ -443,13 +444,15 @@ TEST_CASE("gouge-shear: a missing, malformed or changed sample file is refused b
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path out = dir / "out";
-  const Run missing = run(small + " --set sample.file=" + (dir / "none.txt").string() + " --steps 100 --out " + out.string());
+  const Run missing =
+      run(small + " --set sample.file=" + (dir / "none.txt").string() + " --steps 100 --out " + out.string());
   CHECK(missing.status == 1);
   CHECK(missing.err.find("sample.file: " + (dir / "none.txt").string() + ": no such file") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 
   std::ofstream(dir / "bad.txt") << "gouge-sample-format 1\nwidth 8\nheight 8\nparticles 1\nbulk 3 0 0 1 0\n";
-  const Run malformed = run(small + " --set sample.file=" + (dir / "bad.txt").string() + " --steps 100 --out " + out.string());
+  const Run malformed =
+      run(small + " --set sample.file=" + (dir / "bad.txt").string() + " --steps 100 --out " + out.string());
   CHECK(malformed.status == 1);
   CHECK(malformed.err.find((dir / "bad.txt").string() + ":5: particle 0: expected 6 coordinates") != std::string::npos);
   CHECK_FALSE(fs::exists(out));

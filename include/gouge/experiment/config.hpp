@@ -148,12 +148,12 @@ struct LawConfig {
 
 /// A complete experiment.
 struct ExperimentConfig {
-  SampleConfig sample;           ///< [sample]
-  MaterialParameters material;   ///< [material]
-  RunConfig run;                 ///< [run]
-  OutputConfig output;           ///< [output]
-  EventsConfig events;           ///< [events]
-  LawConfig law;                 ///< [law]
+  SampleConfig sample;          ///< [sample]
+  MaterialParameters material;  ///< [material]
+  RunConfig run;                ///< [run]
+  OutputConfig output;          ///< [output]
+  EventsConfig events;          ///< [events]
+  LawConfig law;                ///< [law]
 
   /// Field-wise equality (exact for doubles: round trips must be exact).
   friend bool operator==(const ExperimentConfig&, const ExperimentConfig&) = default;

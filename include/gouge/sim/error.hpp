@@ -10,17 +10,17 @@
 namespace gouge {
 
 /// Thrown by Simulation::step() when the step it was computing produced a non-finite value, a
-/// position too far away for the neighbour grid, or a polygon inside another one. The simulation's state is then the predicted state of that step
-/// (positions moved, not corrected); the driver should keep its last checkpoint and may save this
-/// state for a post-mortem.
+/// position too far away for the neighbour grid, or a polygon inside another one. The
+/// simulation's state is then the predicted state of that step (positions moved, not corrected);
+/// the driver should keep its last checkpoint and may save this state for a post-mortem.
 class SimulationError : public std::runtime_error {
  public:
   /// What went wrong.
   enum class Kind : std::uint8_t {
-    non_finite,   ///< NaN or infinity in a position, velocity or force
-    containment,  ///< one polygon holds another (Δt or k_n wrong)
-    out_of_range, ///< a finite position the neighbour grid cannot index: x more than 10^9 periods
-                  ///< from 0, or the particles spread over 2^24 interaction ranges in y
+    non_finite,    ///< NaN or infinity in a position, velocity or force
+    containment,   ///< one polygon holds another (Δt or k_n wrong)
+    out_of_range,  ///< a finite position the neighbour grid cannot index: x more than 10^9 periods
+                   ///< from 0, or the particles spread over 2^24 interaction ranges in y
   };
 
   SimulationError(Kind kind, std::uint64_t step, std::vector<std::uint32_t> particles, const std::string& what)
