@@ -303,17 +303,16 @@ const std::vector<Field>& base_schema() {
                         },
                         [](const ExperimentConfig& c) { return toml_string(c.sample.file); }},
                   [](ExperimentConfig& c) { c.sample.file_hash.clear(); }),  // a new file, a new hash
-      Field{"sample.file_hash", "-",
-            "FNV-1a 64 hash of sample.file (16 hex digits), written by the program and checked on every run",
-            Kind::text,
-            [](ExperimentConfig& c, const Value& v) {
-              const std::string& h = as_string(v);
-              if (!h.empty() && (h.size() != 16 || h.find_first_not_of("0123456789abcdef") != std::string::npos))
-                throw FieldError{fmt::format("expected \"\" or 16 lowercase hexadecimal digits, got {}",
-                                             toml_string(h))};
-              c.sample.file_hash = h;
-            },
-            [](const ExperimentConfig& c) { return toml_string(c.sample.file_hash); }},
+      Field{
+          "sample.file_hash", "-",
+          "FNV-1a 64 hash of sample.file (16 hex digits), written by the program and checked on every run", Kind::text,
+          [](ExperimentConfig& c, const Value& v) {
+            const std::string& h = as_string(v);
+            if (!h.empty() && (h.size() != 16 || h.find_first_not_of("0123456789abcdef") != std::string::npos))
+              throw FieldError{fmt::format("expected \"\" or 16 lowercase hexadecimal digits, got {}", toml_string(h))};
+            c.sample.file_hash = h;
+          },
+          [](const ExperimentConfig& c) { return toml_string(c.sample.file_hash); }},
 
       number(
           "material.density", "kg/m^2", "areal density rho", positive,
@@ -414,6 +413,24 @@ const std::vector<Field>& base_schema() {
           "run.skin", "-", "Verlet-list skin in units of the mean cell size l (speed only)",
           Range{0.0, true, 10.0, false, "a skin above 10 cells lists far more pairs than it saves rebuilds"},
           [](auto& c) -> auto& { return c.run.skin; }),
+      Field{"run.memory_limit_gb", "GB",
+            "memory a run may use (10^9 bytes), checked against 5.3 MB + 4.5 kB per particle, or \"machine\" "
+            "(its physical memory)",
+            Kind::number_or_name,
+            [](ExperimentConfig& c, const Value& v) {
+              if (const auto* s = std::get_if<std::string>(&v)) {
+                if (*s != "machine")
+                  throw FieldError{fmt::format("expected a number of GB or \"machine\", got {}", quote(*s))};
+                c.run.memory_limit_gb.reset();
+                return;
+              }
+              const double x = as_number(v);
+              Range{0.0, true, 1e9, false, "10^9 GB is an exabyte"}.check(x);
+              c.run.memory_limit_gb = x;
+            },
+            [](const ExperimentConfig& c) {
+              return c.run.memory_limit_gb ? format_number(*c.run.memory_limit_gb) : quote("machine");
+            }},
       choice(
           "run.time_step_check",
           "\"on\": refuse a run.dt above the time-step rule's bound; \"off\": run it with a warning (convergence "
@@ -610,10 +627,9 @@ Value parse_value_text(std::string_view text, Kind kind) {
 /// The least sample.nx that the simulation accepts for an isotropic sample (validate_impl).
 constexpr int min_nx = 5;
 
-/// Peak memory of a run of an nx × ny sample (bytes), from two measured runs (see validate_impl).
-double run_memory_bytes(int nx, int ny) noexcept {
-  return 5.3e6 + 4.5e3 * static_cast<double>(nx) * static_cast<double>(ny);
-}
+/// Peak memory of a run of a sample of `cells` particles (bytes), from two measured runs (see
+/// validate_impl).
+double run_memory_bytes(double cells) noexcept { return 5.3e6 + 4.5e3 * cells; }
 
 /// The machine's physical memory (bytes), 0 when unknown.
 double physical_memory_bytes() noexcept {
@@ -689,13 +705,11 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
   bounded("material.density", c.material.density, 1e-30, 1e30, "kg/m^2", "masses, contact times and energies");
   bounded("material.kn", c.material.kn, 1e-30, 1e30, "N/m", "contact times, forces and energies");
   // memory: gouge-shear's peak RSS measured (/usr/bin/time -v, 2 steps, docs/io.md) at 128x128
-  // (77.7 MB) and 256x256 (295 MB): 5.3 MB + 4.5 kB per lattice cell
-  if (const double need = run_memory_bytes(c.sample.nx, c.sample.ny), have = physical_memory_bytes();
-      generated && have > 0 && need > have) {
-    fail(c.sample.nx >= c.sample.ny ? "sample.nx" : "sample.ny",
-         fmt::format("sample.nx x sample.ny = {} x {} cells would need about {:.3g} GB (4.5 kB per cell), more than "
-                     "the {:.3g} GB of memory of this machine",
-                     c.sample.nx, c.sample.ny, need / 1e9, have / 1e9));
+  // (77.7 MB) and 256x256 (295 MB): 5.3 MB + 4.5 kB per lattice cell (a sample file: make_sample)
+  if (generated) {
+    if (const std::string why = memory_problem(c, static_cast<double>(c.sample.nx) * c.sample.ny); !why.empty())
+      fail(c.sample.nx >= c.sample.ny ? "sample.nx" : "sample.ny",
+           fmt::format("sample.nx x sample.ny = {} x {} cells {}", c.sample.nx, c.sample.ny, why));
   }
   if (generated && c.events.profile_bins > c.sample.ny) {
     fail("events.profile_bins", fmt::format("{} bins exceed sample.ny = {} rows", c.events.profile_bins, c.sample.ny));
@@ -703,6 +717,22 @@ void validate_impl(const ExperimentConfig& c, std::string_view source,
 }
 
 }  // namespace
+
+std::string memory_problem(const ExperimentConfig& c, double particles) {
+  const double need = run_memory_bytes(particles);
+  if (c.run.memory_limit_gb) {
+    const double limit = *c.run.memory_limit_gb * 1e9;
+    if (!(need > limit)) return {};
+    return fmt::format("would need about {:.3g} GB (4.5 kB per cell), more than run.memory_limit_gb = {:g} GB",
+                       need / 1e9, *c.run.memory_limit_gb);
+  }
+  const double have = physical_memory_bytes();
+  if (!(have > 0 && need > have)) return {};
+  return fmt::format(
+      "would need about {:.3g} GB (4.5 kB per cell), more than the {:.3g} GB of memory of this "
+      "machine (run.memory_limit_gb = N runs it within N GB, e.g. with swap)",
+      need / 1e9, have / 1e9);
+}
 
 std::uint64_t total_steps(const ExperimentConfig& c) noexcept {
   if (c.run.steps > 0) return c.run.steps;
@@ -767,7 +797,7 @@ ExperimentConfig parse_config(std::string_view text, std::string_view source_nam
     } else {
       throw ConfigError(source, name, line_of(*node),
                         fmt::format("expected {}, got a TOML {}",
-                                    f->kind == Kind::integer                               ? "an integer"
+                                    f->kind == Kind::integer                           ? "an integer"
                                     : f->kind == Kind::choice || f->kind == Kind::text ? "a string"
                                                                                        : "a number",
                                     toml_type_name(*node)));
@@ -816,7 +846,9 @@ ExperimentConfig load_config(const std::filesystem::path& path, std::span<const 
   // a relative sample.file names a file beside the configuration file
   if (const std::filesystem::path file(c.sample.file); !c.sample.file.empty() && file.is_relative()) {
     const std::filesystem::path dir = std::filesystem::absolute(path, ec).parent_path();
-    if (ec) throw ConfigError(path.string(), "sample.file", 0, fmt::format("cannot resolve {}: {}", c.sample.file, ec.message()));
+    if (ec)
+      throw ConfigError(path.string(), "sample.file", 0,
+                        fmt::format("cannot resolve {}: {}", c.sample.file, ec.message()));
     c.sample.file = (dir / file).lexically_normal().string();
   }
   return c;
@@ -857,7 +889,8 @@ void apply_overrides(ExperimentConfig& config, std::span<const std::string> assi
         name == "sample.file" && !updated.sample.file.empty() && file.is_relative()) {
       std::error_code ec;
       updated.sample.file = std::filesystem::absolute(file, ec).lexically_normal().string();
-      if (ec) throw ConfigError(source, name, 0, fmt::format("cannot make {} absolute: {}", file.string(), ec.message()));
+      if (ec)
+        throw ConfigError(source, name, 0, fmt::format("cannot make {} absolute: {}", file.string(), ec.message()));
     }
     resolve(updated);
   }
