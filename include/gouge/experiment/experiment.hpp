@@ -115,10 +115,12 @@ struct DriverState {
   }
 };
 
-/// The configuration as the checkpoint stores it, with the run length left out (a resume may extend it).
+/// The configuration as the checkpoint stores it, with what a resume may change left out: the
+/// run length (a resume may extend it) and the memory cap (a check, not part of the physics).
 inline std::string identity(ExperimentConfig c) {
   c.run.steps = 0;
   c.run.strain = 0;
+  c.run.memory_limit_gb.reset();
   return to_toml(c);
 }
 
@@ -198,8 +200,8 @@ class Driver {
     std::string stored;
     reader(stored);
     if (stored != identity(cfg_))
-      throw io::IoError(fmt::format("{}: was written for another configuration than {} (only run.steps and "
-                                    "run.strain may change on --resume)",
+      throw io::IoError(fmt::format("{}: was written for another configuration than {} (only run.steps, run.strain "
+                                    "and run.memory_limit_gb may change on --resume)",
                                     paths_.checkpoint.string(), paths_.config.string()));
     try {
       sim_.serialize(reader);
@@ -473,8 +475,9 @@ class Driver {
 }  // namespace detail
 
 /// Runs or resumes the experiment of `request` with the law of `spec` and returns the exit code.
-/// Set-up problems (a sample, or a Δt that the time-step rule refuses) throw std::invalid_argument
-/// before anything is written; output problems throw io::IoError, unreadable checkpoints
+/// Set-up problems (a bad sample or configuration, or a Δt that the time-step rule refuses) throw
+/// std::invalid_argument, an unreadable or changed sample file std::runtime_error, before
+/// anything is written; output problems throw io::IoError, unreadable checkpoints
 /// io::ArchiveError. `program` names the program in messages.
 template <LawSpec Spec>
 int run(const Request& request, const Spec& spec, const std::string& program = "gouge-shear") {
