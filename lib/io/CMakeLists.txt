@@ -3,4 +3,5 @@ target_sources(gouge_core PRIVATE
   csv.cpp
   files.cpp
   progress.cpp
-  vtk.cpp)
+  vtk.cpp
+  vtk_read.cpp)

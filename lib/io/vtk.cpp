@@ -222,6 +222,8 @@ std::string vtp_contacts(const ContactFrame& f, VtkEncoding encoding) {
   cell.scalar("tangential_force", f.tangential_force);
   cell.scalar("deformation", f.deformation);
   cell.scalar("tangential_spring", f.tangential_spring);
+  cell.scalar("normal_strain", f.normal_strain);
+  cell.scalar("tangential_strain", f.tangential_strain);
   cell.scalar("sliding", f.sliding);
   cell.scalar("particle_i", f.particle_i);
   cell.scalar("particle_j", f.particle_j);

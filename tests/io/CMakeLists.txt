@@ -2,7 +2,7 @@ find_package(nlohmann_json REQUIRED)
 
 # Everything that writes files.
 gouge_add_test(gouge_io_tests
-  SOURCES test_output.cpp
+  SOURCES test_output.cpp test_vtk_read.cpp
   LIBS gouge::experiment nlohmann_json::nlohmann_json)
 
 # Writes sample VTK, CSV and .pvd files with known contents, for the Python checks below.

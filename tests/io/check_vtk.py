@@ -85,6 +85,8 @@ def check_contacts(path):
         close(array(cd, "tangential_force", 1).GetValue(k), -1.0 * k, "tangential_force")
         close(array(cd, "deformation", 1).GetValue(k), 1e-3 * k, "deformation")
         close(array(cd, "tangential_spring", 1).GetValue(k), 2e-4 * k, "tangential_spring")
+        close(array(cd, "normal_strain", 1).GetValue(k), 1e-3 * k / math.hypot(0.5, 1.0), "normal_strain")
+        close(array(cd, "tangential_strain", 1).GetValue(k), 2e-4 * k / math.hypot(0.5, 1.0), "tangential_strain")
         if array(cd, "sliding", 1).GetValue(k) != k % 2:
             sys.exit(f"{path}: sliding of contact {k}")
         if array(cd, "particle_i", 1).GetValue(k) != k or array(cd, "particle_j", 1).GetValue(k) != k + 1:

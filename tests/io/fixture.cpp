@@ -51,6 +51,7 @@ void write_vtk(const std::filesystem::path& dir) {
   std::vector<double> fn, ft, delta, xi;
   std::vector<std::uint8_t> sliding;
   std::vector<std::int64_t> pi, pj;
+  std::vector<double> normal_strain, tangential_strain;
   for (int k = 0; k < m; ++k) {
     from.emplace_back(k, 0.0);
     to.emplace_back(k + 0.5, 1.0);
@@ -63,8 +64,10 @@ void write_vtk(const std::filesystem::path& dir) {
     sliding.push_back(static_cast<std::uint8_t>(k % 2));
     pi.push_back(k);
     pj.push_back(k + 1);
+    normal_strain.push_back(1e-3 * k / std::hypot(0.5, 1.0));
+    tangential_strain.push_back(2e-4 * k / std::hypot(0.5, 1.0));
   }
-  const ContactFrame contacts{from, to, point, normal, fn, ft, delta, xi, sliding, pi, pj};
+  const ContactFrame contacts{from, to, point, normal, fn, ft, delta, xi, sliding, pi, pj, normal_strain, tangential_strain};
 
   for (VtkEncoding e : {VtkEncoding::ascii, VtkEncoding::binary}) {
     const char* name = e == VtkEncoding::ascii ? "ascii" : "binary";

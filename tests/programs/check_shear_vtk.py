@@ -92,7 +92,17 @@ def main():
             if n == 0:
                 continue
             check_arrays(c, data, ["normal_force", "tangential_force", "deformation", "tangential_spring", "sliding",
-                                   "particle_i", "particle_j"], n)
+                                   "particle_i", "particle_j", "normal_strain", "tangential_strain"], n)
+            # The strains are delta/|l| and xi/|l|, l the line from one centroid to the other.
+            cd = data.GetCellData()
+            for name, source in (("normal_strain", "deformation"), ("tangential_strain", "tangential_spring")):
+                strain, value = vtk_to_numpy(cd.GetArray(name)), vtk_to_numpy(cd.GetArray(source))
+                for k in range(n):
+                    ids = data.GetCell(k).GetPointIds()
+                    a, b = data.GetPoint(ids.GetId(0)), data.GetPoint(ids.GetId(1))
+                    expected = value[k] / math.hypot(b[0] - a[0], b[1] - a[1])
+                    if abs(strain[k] - expected) > 1e-12 * max(abs(expected), 1e-12):
+                        fail(f"{c}: {name}[{k}] = {strain[k]}, expected {source}/|l| = {expected}")
             if (vtk_to_numpy(data.GetCellData().GetArray("normal_force")) > 0).any():
                 fail(f"{c}: a normal force pulls")
     print(f"check_shear_vtk: ok ({work})")

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gouge::io {
@@ -47,6 +48,8 @@ struct ContactFrame {
   std::span<const std::uint8_t> sliding{};      ///< "sliding": 1 at the Coulomb limit
   std::span<const std::int64_t> particle_i{};   ///< "particle_i": id of the first particle
   std::span<const std::int64_t> particle_j{};   ///< "particle_j": id of the second particle
+  std::span<const double> normal_strain{};      ///< "normal_strain": elastic strain δ/|l| (-), l = to − from
+  std::span<const double> tangential_strain{};  ///< "tangential_strain": ξ/|l| (-)
 };
 
 /// The .vtp document of a particle frame. Throws std::invalid_argument on inconsistent sizes.
@@ -58,6 +61,41 @@ struct ContactFrame {
 void write_particles(const std::filesystem::path& path, const ParticleFrame& frame, VtkEncoding encoding);
 /// Writes vtp_contacts() to `path` atomically. Throws IoError.
 void write_contacts(const std::filesystem::path& path, const ContactFrame& frame, VtkEncoding encoding);
+
+/// One data array of a .vtp file read back, as doubles (components interleaved).
+struct VtpArray {
+  std::string name;            ///< the Name attribute (empty for the points)
+  int components = 1;          ///< NumberOfComponents
+  std::vector<double> values;  ///< tuples × components values (integers converted exactly up to 2⁵³)
+};
+
+/// A .vtp file read back by read_vtp(): the points, the polygon and line cells and the cell data.
+struct VtpData {
+  std::string source;                          ///< the file, for messages
+  std::vector<Vec2> points;                    ///< x, y of every point (z dropped)
+  std::vector<std::size_t> poly_connectivity;  ///< point indices of the polygons, concatenated
+  std::vector<std::size_t> poly_offsets;       ///< end of each polygon in poly_connectivity
+  std::vector<std::size_t> line_connectivity;  ///< point indices of the lines, concatenated
+  std::vector<std::size_t> line_offsets;       ///< end of each line in line_connectivity
+  std::vector<VtpArray> cell_data;             ///< the cell arrays, in file order
+
+  /// Number of cells (polygons + lines).
+  [[nodiscard]] std::size_t cells() const noexcept { return poly_offsets.size() + line_offsets.size(); }
+  /// The cell array `name`, or nullptr.
+  [[nodiscard]] const VtpArray* find(std::string_view name) const noexcept;
+  /// The cell array `name` with `components` components per cell; throws IoError naming the file,
+  /// the array and the arrays it has.
+  [[nodiscard]] const VtpArray& cell_array(std::string_view name, int components = 1) const;
+  /// The points of polygon `k` (k < poly_offsets.size()).
+  [[nodiscard]] std::vector<Vec2> polygon(std::size_t k) const;
+};
+
+/// Reads a .vtp file as vtp_particles() and vtp_contacts() write it (ASCII or appended raw data,
+/// UInt64 or UInt32 headers, little-endian, uncompressed; Float32/64, Int8–64, UInt8–64 arrays) and
+/// checks that offsets, connectivity and cell arrays are consistent. Throws IoError naming the
+/// file and what is wrong (not a PolyData file, a compressed or base64 file, truncated data, an
+/// index out of range, a cell array of the wrong length).
+[[nodiscard]] VtpData read_vtp(const std::filesystem::path& path);
 
 /// One dataset of a .pvd collection.
 struct PvdEntry {
