@@ -327,6 +327,41 @@ std::vector<XminScanPoint> scan_xmin(std::span<const double> data, bool discrete
   return curve;
 }
 
+namespace {
+
+/// Runs body(state, b) for every set b < sets on `threads` workers (0: all cores), each with its own
+/// state from make_state(); sets are handed out through an atomic counter and each result is
+/// stored by its index, so that nothing depends on the number of threads.
+template <class MakeState, class Body>
+void for_each_set(std::size_t sets, unsigned threads, MakeState make_state, Body body) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    auto state = make_state();
+    for (std::size_t b = next++; b < sets; b = next++) body(state, b);
+  };
+  if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(sets, 1)));
+  std::vector<std::jthread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+}
+
+/// Scratch buffers of one bootstrap worker.
+struct BootstrapScratch {
+  std::vector<double> synthetic;
+  Distinct distinct;
+};
+
+/// The type-7 quantile of sorted values (linear interpolation between order statistics).
+double quantile_sorted(const std::vector<double>& v, double q) {
+  const double h = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace
+
 BootstrapResult bootstrap_power_law(std::span<const double> data, const PowerLawFit& fit,
                                     const PowerLawOptions& options, const BootstrapOptions& bootstrap) {
   const auto sorted = detail::sorted_checked(data, options.discrete);
@@ -339,37 +374,76 @@ BootstrapResult bootstrap_power_law(std::span<const double> data, const PowerLaw
   BootstrapResult result;
   result.sets = bootstrap.sets;
   result.ks_distances.assign(bootstrap.sets, nan);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    std::vector<double> synthetic(n);
-    Distinct d;
-    for (std::size_t b = next++; b < bootstrap.sets; b = next++) {
-      Rng rng = stream_rng(bootstrap.seed, b);
-      for (double& x : synthetic) {
-        if (below == 0 || uniform01(rng) < p_tail) {
-          x = discrete_sampler ? (*discrete_sampler)(rng) : pareto(rng, fit.xmin, fit.alpha);
-        } else {
-          x = sorted[uniform_index(rng, below)];
+  for_each_set(
+      bootstrap.sets, bootstrap.threads, [n] { return BootstrapScratch{std::vector<double>(n), {}}; },
+      [&](BootstrapScratch& s, std::size_t b) {
+        Rng rng = stream_rng(bootstrap.seed, b);
+        for (double& x : s.synthetic) {
+          if (below == 0 || uniform01(rng) < p_tail) {
+            x = discrete_sampler ? (*discrete_sampler)(rng) : pareto(rng, fit.xmin, fit.alpha);
+          } else {
+            x = sorted[uniform_index(rng, below)];
+          }
         }
-      }
-      std::ranges::sort(synthetic);
-      detail::make_distinct(synthetic, d);
-      try {
-        result.ks_distances[b] = d.size() < 2 ? HUGE_VAL : fit_distinct(d, options).ks_distance;
-      } catch (const std::invalid_argument&) {
-        result.ks_distances[b] = HUGE_VAL;  // no fit possible: as bad as it gets
-      }
-    }
-  };
-  unsigned threads = bootstrap.threads == 0 ? std::max(1U, std::thread::hardware_concurrency()) : bootstrap.threads;
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(bootstrap.sets, 1)));
-  std::vector<std::jthread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  pool.clear();
+        std::ranges::sort(s.synthetic);
+        detail::make_distinct(s.synthetic, s.distinct);
+        try {
+          result.ks_distances[b] = s.distinct.size() < 2 ? HUGE_VAL : fit_distinct(s.distinct, options).ks_distance;
+        } catch (const std::invalid_argument&) {
+          result.ks_distances[b] = HUGE_VAL;  // no fit possible: as bad as it gets
+        }
+      });
   std::size_t exceed = 0;
   for (const double ks : result.ks_distances) exceed += ks >= fit.ks_distance ? 1U : 0U;
   result.p_value = bootstrap.sets ? static_cast<double>(exceed) / static_cast<double>(bootstrap.sets) : nan;
+  return result;
+}
+
+AlphaInterval bootstrap_alpha_interval(std::span<const double> data, const PowerLawOptions& options,
+                                       const BootstrapOptions& bootstrap, double level) {
+  if (!(level > 0.0 && level < 1.0))
+    throw std::invalid_argument(fmt::format("bootstrap interval: the level must be in (0, 1), got {}", level));
+  const auto sorted = detail::sorted_checked(data, options.discrete);
+  const std::size_t n = sorted.size();
+  if (n < 2) throw std::invalid_argument("bootstrap interval: need at least two values");
+  AlphaInterval result;
+  result.level = level;
+  result.sets = bootstrap.sets;
+  result.alphas.assign(bootstrap.sets, nan);
+  result.xmins.assign(bootstrap.sets, nan);
+  for_each_set(
+      bootstrap.sets, bootstrap.threads, [n] { return BootstrapScratch{std::vector<double>(n), {}}; },
+      [&](BootstrapScratch& s, std::size_t b) {
+        Rng rng = stream_rng(bootstrap.seed, b);
+        for (double& x : s.synthetic) x = sorted[uniform_index(rng, n)];
+        std::ranges::sort(s.synthetic);
+        detail::make_distinct(s.synthetic, s.distinct);
+        if (s.distinct.size() < 2) return;  // a resample of one repeated value: no fit
+        try {
+          const PowerLawFit f = fit_distinct(s.distinct, options);
+          result.alphas[b] = f.alpha;
+          result.xmins[b] = f.xmin;
+        } catch (const std::invalid_argument&) {
+          // no fit on this resample (e.g. a fixed xmin above all of it): left out
+        }
+      });
+  std::vector<double> ok;
+  for (const double a : result.alphas)
+    if (std::isfinite(a)) ok.push_back(a);
+  result.failed = bootstrap.sets - ok.size();
+  if (ok.empty()) {
+    result.lower = result.upper = result.median = result.std = nan;
+    return result;
+  }
+  std::ranges::sort(ok);
+  result.lower = quantile_sorted(ok, 0.5 * (1.0 - level));
+  result.upper = quantile_sorted(ok, 0.5 * (1.0 + level));
+  result.median = quantile_sorted(ok, 0.5);
+  double mean = 0.0, ss = 0.0;
+  for (const double a : ok) mean += a;
+  mean /= static_cast<double>(ok.size());
+  for (const double a : ok) ss += (a - mean) * (a - mean);
+  result.std = ok.size() > 1 ? std::sqrt(ss / static_cast<double>(ok.size() - 1)) : nan;
   return result;
 }
 

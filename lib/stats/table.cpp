@@ -61,7 +61,9 @@ const std::vector<double>& Table::column(std::string_view name) const {
   throw InputError(fmt::format("{}: no column named '{}' (columns: {})", source, name, available));
 }
 
-Table read_table(const std::filesystem::path& path) {
+Table read_table(const std::filesystem::path& path) { return read_table(path, TableOptions{}); }
+
+Table read_table(const std::filesystem::path& path, const TableOptions& options) {
   Table table;
   table.source = path.string();
   std::ifstream in(path);
@@ -113,7 +115,8 @@ Table read_table(const std::filesystem::path& path) {
     }
   }
   if (in.bad()) throw InputError(fmt::format("{}: read error", table.source));
-  if (table.lines.empty()) throw InputError(fmt::format("{}: no data (expected numbers, one a line, or CSV rows)", table.source));
+  if (table.lines.empty() && !(options.allow_empty && !table.names.empty()))
+    throw InputError(fmt::format("{}: no data (expected numbers, one a line, or CSV rows)", table.source));
   return table;
 }
 

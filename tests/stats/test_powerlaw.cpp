@@ -232,6 +232,38 @@ TEST_CASE("powerlaw: bootstrap is reproducible and independent of the thread cou
   CHECK(w1.ks_distances == w2.ks_distances);
 }
 
+TEST_CASE("powerlaw: bootstrap interval of alpha covers the truth and does not depend on the threads") {
+  // Fixed xmin: the percentile interval has about the width of ±1.96σ and covers α ≈ 95% of the time.
+  const double alpha = 2.5;
+  const std::size_t n = 200, fits = 120;
+  std::size_t covered = 0;
+  double width = 0.0;
+  for (std::size_t k = 0; k < fits; ++k) {
+    const auto x = pareto_sample(500 + k, n, 1.0, alpha);
+    const auto ci = gs::bootstrap_alpha_interval(x, options(false, 1.0), {.sets = 200, .seed = k, .threads = 1});
+    REQUIRE(ci.failed == 0);
+    REQUIRE(ci.lower < ci.median);
+    REQUIRE(ci.median < ci.upper);
+    covered += ci.lower <= alpha && alpha <= ci.upper ? 1U : 0U;
+    width += (ci.upper - ci.lower) / static_cast<double>(fits);
+  }
+  const double sigma = (alpha - 1.0) / std::sqrt(static_cast<double>(n));
+  CHECK(covered >= 104);  // ≥ 87% of 120 (95% expected; the percentile interval is slightly narrow at n = 200)
+  CHECK(covered <= 119);
+  CHECK_THAT(width, WithinRel(2 * 1.96 * sigma, 0.2));
+  // With the xmin search (a log-normal-ish body below a tail from 3): thread count does not matter.
+  auto x = pareto_sample(61, 400, 3.0, 2.2);
+  gs::Rng rng = gs::stream_rng(61, 1);
+  for (int i = 0; i < 200; ++i) x.push_back(1.0 + 2.0 * gs::uniform01(rng));
+  const auto one = gs::bootstrap_alpha_interval(x, {}, {.sets = 50, .seed = 4, .threads = 1});
+  const auto two = gs::bootstrap_alpha_interval(x, {}, {.sets = 50, .seed = 4, .threads = 2});
+  REQUIRE(one.alphas == two.alphas);
+  REQUIRE(one.xmins == two.xmins);
+  CHECK(one.lower < 2.2);
+  CHECK(one.upper > 2.2);
+  REQUIRE_THROWS_AS(gs::bootstrap_alpha_interval(x, {}, {.sets = 5}, 1.0), std::invalid_argument);
+}
+
 TEST_CASE("powerlaw: likelihood-ratio tests") {
   SECTION("Moby Dick (Clauset et al. 2009, table 6.2)") {
     const auto w = data_file("words.txt");

@@ -73,6 +73,18 @@ TEST_CASE("read_table: bad input names the file and line") {
                Catch::Contains("data line 3"));
 }
 
+TEST_CASE("read_table: allow_empty keeps the names of a file with a header and no rows") {
+  const auto path = write_temp("events.csv", "start_time,released_energy\n# s,J/m\n");
+  REQUIRE_THAT(error_of([&] { (void)gouge::stats::read_table(path); }), Catch::Contains("no data"));
+  const auto t = gouge::stats::read_table(path, {.allow_empty = true});
+  REQUIRE(t.names == std::vector<std::string>{"start_time", "released_energy"});
+  REQUIRE(t.rows() == 0);
+  REQUIRE(t.column("released_energy").empty());
+  // A file with nothing at all has no header either: still refused.
+  REQUIRE_THAT(error_of([] { (void)gouge::stats::read_table(write_temp("blank.csv", "# units\n"), {.allow_empty = true}); }),
+               Catch::Contains("no data"));
+}
+
 TEST_CASE("random: reproducible variates with the right moments") {
   gouge::stats::Rng a = gouge::stats::stream_rng(42, 7);
   gouge::stats::Rng b = gouge::stats::stream_rng(42, 7);

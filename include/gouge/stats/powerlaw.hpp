@@ -105,6 +105,28 @@ struct BootstrapResult {
 [[nodiscard]] BootstrapResult bootstrap_power_law(std::span<const double> data, const PowerLawFit& fit,
                                                   const PowerLawOptions& options, const BootstrapOptions& bootstrap);
 
+/// A bootstrap confidence interval of the exponent.
+struct AlphaInterval {
+  double level = 0.95;          ///< coverage asked for
+  double lower = 0.0;           ///< the (1 − level)/2 quantile of the refitted α (type 7)
+  double upper = 0.0;           ///< the (1 + level)/2 quantile
+  double median = 0.0;          ///< the median of the refitted α
+  double std = 0.0;             ///< their standard deviation (n − 1)
+  std::size_t sets = 0;         ///< resamples drawn
+  std::size_t failed = 0;       ///< resamples without a fit (left out of the quantiles)
+  std::vector<double> alphas;   ///< α of each resample (NaN when it had no fit), index = set
+  std::vector<double> xmins;    ///< xmin of each resample (NaN likewise)
+};
+
+/// Nonparametric bootstrap of the exponent (Clauset et al. 2009, §3.4 for xmin): each set draws n
+/// values with replacement from the data and is refitted with `options`, the xmin search included
+/// unless xmin is fixed, so that the interval carries the uncertainty of xmin too; the interval is
+/// the percentile interval of the refitted α. Set b uses stream_rng(seed, b): the result does not
+/// depend on the number of threads. Throws std::invalid_argument on unusable data or a level
+/// outside (0, 1); all-NaN quantiles when no resample could be fitted.
+[[nodiscard]] AlphaInterval bootstrap_alpha_interval(std::span<const double> data, const PowerLawOptions& options,
+                                                     const BootstrapOptions& bootstrap, double level = 0.95);
+
 /// Alternative distributions for likelihood-ratio tests, all on the tail x ≥ xmin.
 enum class Alternative {
   exponential,             ///< p ∝ e^−λx

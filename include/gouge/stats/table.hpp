@@ -44,6 +44,16 @@ struct Table {
 /// row with a different number of cells than the header (naming the line).
 [[nodiscard]] Table read_table(const std::filesystem::path& path);
 
+/// Options of read_table().
+struct TableOptions {
+  /// A file with a header line and no data rows (an events.csv of a run without events) gives a
+  /// table with its column names and no rows instead of an error.
+  bool allow_empty = false;
+};
+
+/// read_table() with options.
+[[nodiscard]] Table read_table(const std::filesystem::path& path, const TableOptions& options);
+
 /// One column of a file: by name, or the only column (or the first numeric one) when name is
 /// empty. Throws InputError as read_table and Table::column do.
 [[nodiscard]] std::vector<double> read_column(const std::filesystem::path& path, std::string_view name = {});
