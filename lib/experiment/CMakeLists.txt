@@ -7,6 +7,7 @@ target_sources(gouge_experiment PRIVATE
   config.cpp
   frame.cpp
   run_directory.cpp
+  run_reader.cpp
   summary.cpp)
 target_link_libraries(gouge_experiment PUBLIC gouge_core gouge_stats
                       PRIVATE tomlplusplus::tomlplusplus $<BUILD_INTERFACE:CLI11::CLI11>)
