@@ -1,0 +1,31 @@
+# The figure commands (scripts/figure N, examples/figNN_*/) on one short run of the default
+# experiment, made once by the fixture test figures:run (strain 0.2: 12 events, three kept
+# pre-event snapshots, about 35 s of CPU); check_figures.py asserts on the numbers of each
+# figure's CSV files and that a PNG is drawn, and that bad input writes nothing.
+set(figure_programs fig05_avalanche fig06_energy_distribution fig08_aftershocks fig09_time_series
+    fig10_conditional fig12_stiffness)
+foreach(program IN LISTS figure_programs)
+  if(NOT TARGET ${program})
+    return()
+  endif()
+endforeach()
+if(NOT TARGET gouge-shear)
+  return()
+endif()
+set(run_dir "${CMAKE_CURRENT_BINARY_DIR}/run")
+add_test(NAME figures:run
+  COMMAND $<TARGET_FILE:gouge-shear> --strain 0.2 --set output.snapshot_every=0 --force --out "${run_dir}")
+set_tests_properties(figures:run PROPERTIES FIXTURES_SETUP figures_run TIMEOUT 600 COST 60)
+foreach(figure IN ITEMS 05 06 07 08 09 10 11 12 bad_input)
+  string(REGEX REPLACE "^0" "" number "${figure}")
+  set(name figures:fig${figure})
+  if(figure STREQUAL "bad_input")
+    set(number bad)
+    set(name figures:bad_input)
+  endif()
+  add_test(NAME ${name}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py" ${number}
+            "${PROJECT_SOURCE_DIR}/scripts/figure" "${PROJECT_BINARY_DIR}" "${run_dir}"
+            "${CMAKE_CURRENT_BINARY_DIR}/${figure}")
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED figures_run TIMEOUT 120)
+endforeach()
