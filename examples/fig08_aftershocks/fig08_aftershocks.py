@@ -5,6 +5,7 @@ fig08_aftershocks). A fit that ended at a bound of its search, or could not be m
 the plot. Usage: fig08_aftershocks.py --out DIR"""
 import math
 import sys
+import textwrap
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "figures"))
@@ -43,8 +44,13 @@ def main():
             flags.append(f"⚠ {label}: {why}")
     ax.set_xlabel("time since the mainshock $t$ (s)")
     ax.set_ylabel("$n(t)$: aftershocks per second per sequence")
+    if not h.rows:  # no run has a histogram: say so instead of empty axes
+        ax.text(0.5, 0.5, "no waiting-time histogram\n(too few aftershocks: see the warnings)",
+                transform=ax.transAxes, ha="center", va="center", color="firebrick")
+        ax.set_xticks([])
+        ax.set_yticks([])
     for f in flags:  # below the curves' entries, in red
-        ax.plot([], [], ls="none", label=f)
+        ax.plot([], [], ls="none", label=textwrap.fill(f, 110, subsequent_indent="   "))
     legend = ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.13), frameon=False, fontsize=7.5)
     for text in legend.get_texts():
         if text.get_text().startswith("⚠"):

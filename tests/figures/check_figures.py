@@ -165,7 +165,7 @@ def mainshocks(energies, ratio):
 
 def fig8(c):
     energies = [r["released_energy"] for r in c.events]
-    for ratio, out_name in ((1.0, "ratio1"), (0.1, "default")):
+    for ratio, out_name in ((1.0, "ratio1"), (0.1, "default"), (1e-3, "no_fit")):
         out, _ = c.figure(8, c.run, "--ratio", ratio, out=out_name)
         c.png(out / "fig08_aftershocks.png")
         fits = read(out / "fig08_fits.csv")
@@ -183,6 +183,11 @@ def fig8(c):
             expect(f["warnings"] != "", "fig08: no histogram and no warning")
         if f["mle_converged"] != 1:
             expect(f["warnings"] != "", "fig08: an MLE not converged without a warning")
+        if ratio == 1.0:
+            expect(h and math.isfinite(f["mle_p"]), "fig08 at ratio 1: the fixture run gives no fits")
+        if ratio == 1e-3:  # (nearly) every event a mainshock: no fit, said so, still a figure
+            expect(not h and math.isnan(f["mle_converged"]) and "Omori MLE" in f["warnings"],
+                   f"fig08 at ratio 0.001: {f}")
 
 
 def fig9(c):
