@@ -1,9 +1,10 @@
 # The figure commands (scripts/figure N, examples/figNN_*/) on one short run, made once by the
-# fixture test figures:run: the default experiment sheared 10x faster (1.25e-3 1/s, runs above
-# the threshold merged across gaps under 0.5 s) to strain 0.3, which gives 9 events and three kept
-# pre-event snapshots for 4 s of CPU (the default rate needs strain 0.2 and 34 s for as much; the
-# suite also runs under ASan). check_figures.py asserts on the numbers of each figure's CSV files
-# and that a PNG is drawn, and that bad input writes nothing.
+# fixture test figures:run: the default experiment on an 8x8 sample sheared 10x faster (1.25e-3
+# 1/s, K0 over strain 0.01, runs above the threshold merged across gaps under 0.5 s, as the VTK
+# test of gouge-shear) to strain 0.25: 10 events and three kept pre-event snapshots for under 1 s
+# of CPU (35 s under ASan; the default 16x16 experiment needs strain 0.2 and 34 s, 25 min under
+# ASan, for as many). check_figures.py asserts on the numbers of each figure's CSV files and that
+# a PNG is drawn, and that bad input writes nothing.
 set(figure_programs fig05_avalanche fig06_energy_distribution fig08_aftershocks fig09_time_series
     fig10_conditional fig12_stiffness)
 foreach(program IN LISTS figure_programs)
@@ -17,8 +18,9 @@ if(NOT TARGET gouge-shear)
 endif()
 set(run_dir "${CMAKE_CURRENT_BINARY_DIR}/run")
 add_test(NAME figures:run
-  COMMAND $<TARGET_FILE:gouge-shear> --strain 0.3 --set run.shear_rate=1.25e-3 --set events.min_quiet_gap=0.5
-          --set output.snapshot_every=0 --force --out "${run_dir}")
+  COMMAND $<TARGET_FILE:gouge-shear> --strain 0.25 --set sample.nx=8 --set sample.ny=8 --set run.shear_rate=1.25e-3
+          --set events.k0_window=0.01 --set events.min_quiet_gap=0.5 --set output.snapshot_every=0
+          --force --out "${run_dir}")
 set_tests_properties(figures:run PROPERTIES FIXTURES_SETUP figures_run TIMEOUT 600 COST 10)
 foreach(figure IN ITEMS 05 06 07 08 09 10 11 12 bad_input)
   string(REGEX REPLACE "^0" "" number "${figure}")

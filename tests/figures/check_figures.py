@@ -165,7 +165,8 @@ def mainshocks(energies, ratio):
 
 def fig8(c):
     energies = [r["released_energy"] for r in c.events]
-    for ratio, out_name in ((1.0, "ratio1"), (0.1, "default"), (1e-3, "no_fit")):
+    paths = set()
+    for ratio, out_name in ((1.0, "ratio1"), (0.1, "default")):
         out, _ = c.figure(8, c.run, "--ratio", ratio, out=out_name)
         c.png(out / "fig08_aftershocks.png")
         fits = read(out / "fig08_fits.csv")
@@ -183,11 +184,14 @@ def fig8(c):
             expect(f["warnings"] != "", "fig08: no histogram and no warning")
         if f["mle_converged"] != 1:
             expect(f["warnings"] != "", "fig08: an MLE not converged without a warning")
-        if ratio == 1.0:
-            expect(h and math.isfinite(f["mle_p"]), "fig08 at ratio 1: the fixture run gives no fits")
-        if ratio == 1e-3:  # (nearly) every event a mainshock: no fit, said so, still a figure
+        if f["n_aftershocks"] >= 3:
+            expect(h and math.isfinite(f["mle_p"]), f"fig08 at ratio {ratio}: {f['n_aftershocks']} aftershocks, no fits")
+            paths.add("fits")
+        if f["n_aftershocks"] == 0:  # every event a mainshock: no fit, said so, still a figure
             expect(not h and math.isnan(f["mle_converged"]) and "Omori MLE" in f["warnings"],
-                   f"fig08 at ratio 0.001: {f}")
+                   f"fig08 at ratio {ratio}: {f}")
+            paths.add("no fit")
+    expect(paths == {"fits", "no fit"}, f"fig08: the fixture run exercised only {paths}")
 
 
 def fig9(c):
