@@ -88,10 +88,15 @@ class Check:
 
 
 def with_column(path, name, values):
-    """Appends a column to a CSV file with a units line."""
-    lines = path.read_text().splitlines()
-    out = [lines[0] + "," + name, lines[1] + ",-"] + [f"{l},{v}" for l, v in zip(lines[2:], values)]
-    path.write_text("\n".join(out) + "\n")
+    """Sets column `name` of a CSV file with a units line (replacing it, or appended); values None
+    removes it."""
+    rows = [l.split(",") for l in path.read_text().splitlines()]
+    if name in rows[0]:
+        k = rows[0].index(name)
+        rows = [r[:k] + r[k + 1:] for r in rows]
+    if values is not None:
+        rows = [rows[0] + [name], rows[1] + ["-"]] + [r + [str(v)] for r, v in zip(rows[2:], values)]
+    path.write_text("\n".join(",".join(r) for r in rows) + "\n")
 
 
 def fig5(c):
@@ -128,10 +133,12 @@ def fig5(c):
 def fig67(c, number):
     runs = [c.run, c.run]
     args = []
-    if number == 7:  # --only-steady on a copy with a steady column: every other event
+    if number == 7:  # --only-steady: a copy with every other event steady, and one without the column
         steady = c.copy_run("steady")
         with_column(steady / "events.csv", "steady", [k % 2 for k in range(len(c.events))])
-        runs, args = [steady, c.run], ["--only-steady"]
+        plain = c.copy_run("plain")
+        with_column(plain / "events.csv", "steady", None)
+        runs, args = [steady, plain], ["--only-steady"]
     out, err = c.figure(number, *runs, *args, "--bootstrap", 50)
     stem = f"fig{number:02}"
     c.png(out / f"{stem}_energy_distribution.png")
@@ -229,7 +236,15 @@ def fig1011(c, number):
 
 
 def fig12(c):
-    out, _ = c.figure(12, c.run)
+    # gouge-shear's own stiffness column is used as it is
+    out0, _ = c.figure(12, c.run, out="native")
+    native = read(out0 / "fig12_events.csv")
+    expect(read(out0 / "fig12_fits.csv")[0]["stiffness_source"] == "events.csv", "fig12: native source")
+    expect([r["stiffness"] for r in native] == [e["stiffness"] for e in c.events], "fig12: native stiffness")
+    # without it, the stiffness comes from timeseries.csv
+    bare = c.copy_run("bare")
+    with_column(bare / "events.csv", "stiffness", None)
+    out, _ = c.figure(12, bare)
     c.png(out / "fig12_stiffness.png")
     rows = read(out / "fig12_events.csv")
     f = read(out / "fig12_fits.csv")[0]
