@@ -56,16 +56,17 @@ def decades(xs):
     return math.log10(max(xs) / min(xs)) if len(xs) > 1 else 0.0
 
 
-def metrics(d):
+def metrics(d, steady_from=None):
     s = json.load(open(os.path.join(d, "summary.json")))
     ev = table(os.path.join(d, "events.csv"))
     ts = table(os.path.join(d, "timeseries.csv"))
-    steady = [e for e in ev if e["steady"] == "1"]
+    steady = [e for e in ev if (e["steady"] == "1" if steady_from is None else float(e["start_strain"]) >= steady_from)]
     starts = [float(e["start_time"]) for e in steady]
     waits = [b - a for a, b in zip(starts, starts[1:])]
     t_total = float(ts[-1]["time"]) - float(ts[0]["time"])
+    start = s["transient_strain"] if steady_from is None else steady_from
     k0_ratio = [float(r["k0"]) / float(r["k0_profile"]) for r in ts
-                if float(r["strain"]) >= s["transient_strain"] and float(r["k0_profile"]) > 0]
+                if float(r["strain"]) >= start and float(r["k0_profile"]) > 0]
     return {"events": len(ev), "steady": len(steady), "per_strain": len(ev) / s["final_strain"],
             "inside": sum(float(e["duration"]) for e in ev) / t_total,
             "er_decades": decades([float(e["released_energy"]) for e in steady]),
@@ -125,6 +126,8 @@ def main():
     p.add_argument("--seeds", default="1")
     p.add_argument("--set", action="append", default=[], help="extra key=value for every run")
     p.add_argument("--configs", default="", help="only these, e.g. 1:0.5,2.3H:0 (default: all nine)")
+    p.add_argument("--steady-from", type=float, help="count events from this strain as steady (default: the "
+                   "steady column, i.e. events.transient_strain)")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
     extra = [x for kv in a.set for x in ("--set", kv)]
@@ -140,7 +143,7 @@ def main():
                 continue
             for seed in seeds:
                 d = run(a.exe, a.out, name, lam, orient, mu, seed, a.strain, extra)
-                m = metrics(d)
+                m = metrics(d, a.steady_from)
                 print(f"| {name} | {mu:g} | {seed} | {m['events']} | {m['per_strain']:.0f} | {m['steady']} | "
                       f"{m['inside']:.2f} | {m['er_decades']:.1f} | {m['wait_decades']:.1f} | {m['open']} | "
                       f"{m['k0_over_profile']:.2f} | {m['cpu']:.0f} |", flush=True)

@@ -72,15 +72,21 @@ def main():
     import matplotlib.pyplot as plt
 
     strain = ts["strain"]
-    k = [x if x > 0 else math.nan for x in ts["kinetic_energy"]]
+    # the peaks between rows when the file has them (gouge-shear detects on every step)
+    k = [x if x > 0 else math.nan for x in ts.get("kinetic_energy_max", ts["kinetic_energy"])]
+    # K0 (and the threshold) where detection runs: after the warm-up when the file says where it ends
+    live = [t > 0 for t in ts["threshold"]] if "threshold" in ts else [True] * len(strain)
     fig, ax = plt.subplots(figsize=(8, 4))
     if events:
         for i, (a, b) in enumerate(zip(events["start_strain"], events["end_strain"])):
             ax.axvspan(a, b, color="tab:orange", alpha=0.3, lw=0, label="avalanches" if i == 0 else None)
     ax.semilogy(strain, k, color="tab:blue", lw=0.8, label="K")
-    ax.semilogy(strain, [x if x > 0 else math.nan for x in ts["k0"]], "k--", lw=1.0, label="K0")
+    ax.semilogy(strain, [x if x > 0 and on else math.nan for x, on in zip(ts["k0"], live)], "k--", lw=1.0, label="K0")
+    if "threshold" in ts:
+        ax.semilogy(strain, [x if x > 0 else math.nan for x in ts["threshold"]], color="tab:red", lw=0.8,
+                    label="threshold")
     ax.set_xlabel("shear strain γ")
-    ax.set_ylabel("kinetic energy K (J)")
+    ax.set_ylabel("kinetic energy K (J/m)")
     ax.set_title(f"Fig. 4: kinetic energy against strain ({len(events['start_strain']) if events else 0} events)")
     ax.legend(loc="upper right")
     fig.tight_layout()
