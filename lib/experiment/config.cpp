@@ -438,7 +438,9 @@ const std::vector<Field>& base_schema() {
           Names<bool, 2>{{{"on", true}, {"off", false}}}, [](auto& c) -> auto& { return c.run.check_time_step; }),
 
       integer(
-          "output.timeseries_every", "steps", "steps between rows of timeseries.csv", 1, max_i64,
+          "output.timeseries_every", "steps",
+          "steps between rows of timeseries.csv; 0 = auto (100, more for runs over 5e6 steps: at most 50,000 rows)", 0,
+          max_i64,
           [](auto& c) -> auto& { return c.output.timeseries_every; }),
       integer(
           "output.snapshot_every", "steps", "steps between scheduled VTK snapshots (0 = none)", 0, max_i64,
@@ -732,6 +734,16 @@ std::string memory_problem(const ExperimentConfig& c, double particles) {
       "would need about {:.3g} GB (4.5 kB per cell), more than the {:.3g} GB of memory of this "
       "machine (run.memory_limit_gb = N runs it within N GB, e.g. with swap)",
       need / 1e9, have / 1e9);
+}
+
+std::uint64_t auto_timeseries_every(std::uint64_t total) noexcept {
+  constexpr std::uint64_t base = 100, rows = 50000;
+  const std::uint64_t every = (total + rows - 1) / rows;  // at most `rows` rows
+  return std::max(base, (every + base - 1) / base * base);
+}
+
+void resolve_output(ExperimentConfig& c) noexcept {
+  if (c.output.timeseries_every == 0) c.output.timeseries_every = auto_timeseries_every(total_steps(c));
 }
 
 std::uint64_t total_steps(const ExperimentConfig& c) noexcept {

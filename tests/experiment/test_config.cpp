@@ -187,8 +187,8 @@ TEST_CASE("configuration errors name the source, line, key and what was expected
     CHECK_THAT(parse_error("[sample]\nlambda = 0.5\n"), Contains("sample.lambda: expected a value ≥ 1"));
     CHECK_THAT(parse_error("[run]\ndt = 0\n"), Contains("run.dt: expected a value > 0, got 0"));
     CHECK_THAT(parse_error("[run]\nstrain = nan\n"), Contains("run.strain: expected a finite number"));
-    CHECK_THAT(parse_error("[output]\ntimeseries_every = 0\n"),
-               Contains("output.timeseries_every: expected an integer ≥ 1"));
+    CHECK_THAT(parse_error("[output]\ntimeseries_every = -1\n"),
+               Contains("output.timeseries_every: expected an integer ≥ 0"));
   }
   SECTION("cross-key rules") {
     CHECK_THAT(parse_error("[material]\ndamping = \"paper-literal\"\nrestitution_n = 0.5\n"),
@@ -368,4 +368,25 @@ TEST_CASE("wall friction is its own key, \"same\" by default", "[experiment][con
 
 TEST_CASE("a directory is not a configuration file", "[experiment][config]") {
   CHECK_THROWS_WITH(load_config(GOUGE_SOURCE_DIR), Contains("is a directory; expected a TOML configuration file"));
+}
+
+TEST_CASE("the time-series cadence auto is 100 steps, or at most 50,000 rows for long runs", "[experiment][config]") {
+  CHECK(ExperimentConfig{}.output.timeseries_every == 0);  // the default is auto
+  CHECK(auto_timeseries_every(1) == 100);
+  CHECK(auto_timeseries_every(480000) == 100);      // the default experiment
+  CHECK(auto_timeseries_every(5000000) == 100);
+  CHECK(auto_timeseries_every(5000001) == 200);
+  CHECK(auto_timeseries_every(16000000) == 400);    // strain 10 at 10x the paper's rate
+  CHECK(auto_timeseries_every(1000000000) == 20000);  // strain 62.5 at the paper's rate
+  ExperimentConfig c;
+  c.run.strain = 10.0;
+  resolve_output(c);
+  CHECK(c.output.timeseries_every == 400);
+  CHECK(total_steps(c) / c.output.timeseries_every <= 50000);
+  c.output.timeseries_every = 7;  // an explicit cadence is kept
+  resolve_output(c);
+  CHECK(c.output.timeseries_every == 7);
+  // the resolved number round-trips through config.toml, so that a resume keeps it
+  const auto back = parse_config(to_toml(c), "resolved.toml");
+  CHECK(back.output.timeseries_every == 7);
 }

@@ -100,7 +100,10 @@ struct RunConfig {
 
 /// [output]: what is written and how often (intervals in steps; 0 = never).
 struct OutputConfig {
-  std::uint64_t timeseries_every = 100;        ///< steps between rows of timeseries.csv, ≥ 1
+  /// Steps between rows of timeseries.csv; 0 = auto, resolved when the run starts by
+  /// resolve_output() (100, or more for long runs: at most 50,000 rows) and written so into the
+  /// run's config.toml. Output only: avalanche detection samples every step.
+  std::uint64_t timeseries_every = 0;
   std::uint64_t snapshot_every = 200000;       ///< steps between scheduled VTK snapshots
   std::uint64_t checkpoint_every = 200000;     ///< steps between checkpoints
   std::uint64_t snapshots_before_events = 3;   ///< snapshot just before this many largest events
@@ -168,6 +171,12 @@ struct ExperimentConfig {
   /// Field-wise equality (exact for doubles: round trips must be exact).
   friend bool operator==(const ExperimentConfig&, const ExperimentConfig&) = default;
 };
+
+/// The time-series cadence "auto" (output.timeseries_every = 0) resolves to: 100 steps, or for a
+/// run of more than 5 million steps the multiple of 100 that keeps it to 50,000 rows or fewer.
+[[nodiscard]] std::uint64_t auto_timeseries_every(std::uint64_t total_steps) noexcept;
+/// Resolves what the configuration leaves to the run (output.timeseries_every = 0), in place.
+void resolve_output(ExperimentConfig& config) noexcept;
 
 /// The embedded default experiment as commented TOML: `to_toml(ExperimentConfig{})` under a
 /// header, so the member initializers are its one source of truth. It is the calibrated Fig. 4

@@ -481,9 +481,11 @@ class Driver {
 /// io::ArchiveError. `program` names the program in messages.
 template <LawSpec Spec>
 int run(const Request& request, const Spec& spec, const std::string& program = "gouge-shear") {
-  const sample::Sample s = make_sample(request.config);
-  return with_integrator(request.config.run.integrator, [&]<class Integ>(std::type_identity<Integ>) {
-    detail::Driver<Spec, Integ> d(request, spec, s, program);
+  Request resolved = request;
+  resolve_output(resolved.config);  // the cadence "auto" is fixed here and written into config.toml
+  const sample::Sample s = make_sample(resolved.config);
+  return with_integrator(resolved.config.run.integrator, [&]<class Integ>(std::type_identity<Integ>) {
+    detail::Driver<Spec, Integ> d(resolved, spec, s, program);
     return d.run();
   });
 }
