@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <sys/wait.h>
@@ -215,4 +217,19 @@ TEST_CASE("summary.json holds the contract keys and the parameters", "[experimen
   CHECK(j["version"].is_string());
   CHECK(j["parameters"]["material"]["friction"] == 5.0);
   CHECK(j["parameters"]["run"]["integrator"] == "verlet");
+}
+
+TEST_CASE("every output column is documented in docs/io.md with its unit", "[experiment][columns]") {
+  std::ifstream in(std::string(GOUGE_SOURCE_DIR) + "/docs/io.md");
+  REQUIRE(in);
+  std::stringstream doc;
+  doc << in.rdbuf();
+  for (const auto& c : timeseries_columns) {
+    INFO("timeseries.csv: " << c.name);
+    CHECK_THAT(doc.str(), Catch::Matchers::Contains(std::string(c.name) + " | " + std::string(c.unit) + " |"));
+  }
+  for (const auto& c : event_columns) {
+    INFO("events.csv: " << c.name);
+    CHECK_THAT(doc.str(), Catch::Matchers::Contains("| " + std::string(c.name) + " | " + std::string(c.unit) + " |"));
+  }
 }
