@@ -261,7 +261,10 @@ Sample parse_sample(std::string_view text, std::string_view name) {
           fail(fmt::format("expected 'particles <count from 0 to 2^26>', got '{}'", line));
         }
         expected = static_cast<std::size_t>(count);
-        s.cells.reserve(expected), s.kinds.reserve(expected), line_of.reserve(expected);
+        // a particle line takes more than 8 bytes (kind, vertex count, three vertices): reserve no
+        // more than the rest of the text can hold, whatever the header claims
+        const std::size_t room = std::min(expected, (text.size() - std::min(pos, text.size())) / 8);
+        s.cells.reserve(room), s.kinds.reserve(room), line_of.reserve(room);
         if (expected == 0) state = 4;
         break;
       }

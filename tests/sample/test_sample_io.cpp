@@ -198,3 +198,15 @@ TEST_CASE("randomly damaged files are read or refused, never anything else") {
   REQUIRE(refused > 100);  // most damage is caught...
   REQUIRE(accepted > 0);   // ...and some is harmless (a changed digit, a comment)
 }
+
+TEST_CASE("a header claiming more particles than the file can hold allocates for what is there") {
+  // found by fuzz_sample: 'particles 14486482' over a few bytes reserved 4 GB before reading a line
+  const std::string text = "gouge-sample-format 1\nwidth 3\nheight 3\nparticles 67108864\nbulk 3 0 0 1 0 0 1\n";
+  try {
+    (void)gouge::sample::parse_sample(text, "claims.txt");
+    FAIL("accepted");
+  } catch (const std::runtime_error& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("claims.txt"));
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("of 67108864 particles"));
+  }
+}
