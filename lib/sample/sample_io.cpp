@@ -106,8 +106,9 @@ std::ptrdiff_t find_problem(const Sample& s, std::string& why) {
     size = std::max({size, b.x1 - b.x0, b.y1 - b.y0});
   }
   // Broad phase: bins at least as large as any particle, by bounding-box centre (wrapped in x).
-  const int nbx = std::clamp(static_cast<int>(s.width / size), 1, 1 << 12);
-  const int nby = std::clamp(static_cast<int>(s.height / size), 1, 1 << 12);
+  // clamped as doubles: a huge ratio must not reach the int conversion (found by fuzz_sample)
+  const int nbx = static_cast<int>(std::clamp(s.width / size, 1.0, 4096.0));
+  const int nby = static_cast<int>(std::clamp(s.height / size, 1.0, 4096.0));
   auto bin_x = [&](const Box& b) {
     const double cx = 0.5 * (b.x0 + b.x1);
     const double wrapped = cx - s.width * std::floor(cx / s.width);
