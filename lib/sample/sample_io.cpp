@@ -105,9 +105,13 @@ std::ptrdiff_t find_problem(const Sample& s, std::string& why) {
     }
     size = std::max({size, b.x1 - b.x0, b.y1 - b.y0});
   }
+  if (n == 0) return -1;  // nothing to overlap (and size is 0)
   // Broad phase: bins at least as large as any particle, by bounding-box centre (wrapped in x).
-  const int nbx = std::clamp(static_cast<int>(s.width / size), 1, 1 << 12);
-  const int nby = std::clamp(static_cast<int>(s.height / size), 1, 1 << 12);
+  // The count is clamped before the conversion to int: the box over the largest particle need
+  // not fit in an int (a height of 1e17 with unit particles).
+  const auto bin_count = [&](double length) { return static_cast<int>(std::clamp(length / size, 1.0, double{1 << 12})); };
+  const int nbx = bin_count(s.width);
+  const int nby = bin_count(s.height);
   auto bin_x = [&](const Box& b) {
     const double cx = 0.5 * (b.x0 + b.x1);
     const double wrapped = cx - s.width * std::floor(cx / s.width);
@@ -261,7 +265,12 @@ Sample parse_sample(std::string_view text, std::string_view name) {
           fail(fmt::format("expected 'particles <count from 0 to 2^26>', got '{}'", line));
         }
         expected = static_cast<std::size_t>(count);
-        s.cells.reserve(expected), s.kinds.reserve(expected), line_of.reserve(expected);
+        // Reserve no more particles than the lines left in the file can hold: the count is only
+        // the file's word (a 100-byte file saying 'particles 67108864' must not allocate 18 GB).
+        const std::size_t lines_left =
+            pos < text.size() ? static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(pos), text.end(), '\n')) + 1 : 0;
+        const std::size_t room = std::min(expected, lines_left);
+        s.cells.reserve(room), s.kinds.reserve(room), line_of.reserve(room);
         if (expected == 0) state = 4;
         break;
       }

@@ -72,6 +72,17 @@ TEST_CASE("comments, blank lines, CRLF and an empty sample are accepted") {
   REQUIRE(gouge::sample::read_sample(write_text("empty_sample.txt", header + "particles 0\n")).cells.empty());
 }
 
+TEST_CASE("a box far larger than its particles is checked (the overlap check's bin counts are clamped)") {
+  using Catch::Matchers::Contains;
+  // height / particle size = 1e17 does not fit in an int (undefined behaviour before the clamp)
+  const std::string tall = "gouge-sample-format 1\nwidth 4\nheight 1e17\n";
+  const Sample s = gouge::sample::read_sample(write_text("tall.txt", tall + "particles 1\nbulk 4 0 0 1 0 1 1 0 1\n"));
+  REQUIRE(s.cells.size() == 1);
+  REQUIRE_THROWS_WITH(gouge::sample::read_sample(write_text(
+                          "tall_overlap.txt", tall + "particles 2\nbulk 4 0 0 1 0 1 1 0 1\nbulk 4 0.5 0.5 1.5 0.5 1.5 1.5 0.5 1.5\n")),
+                      Contains("particle 1 overlaps particle 0"));
+}
+
 TEST_CASE("malformed sample files are refused with the file, the line and what was expected") {
   using Catch::Matchers::Contains;
   struct Bad {
@@ -90,6 +101,8 @@ TEST_CASE("malformed sample files are refused with the file, the line and what w
       {"text_height", "gouge-sample-format 1\nwidth 4\nheight two\n", "expected 'height", 3},
       {"truncated_header", "gouge-sample-format 1\nwidth 4\nheight 2\n", "file ended before 'particles'", 3},
       {"neg_count", header + "particles -1\n", "expected 'particles <count", 4},
+      // a count the file cannot hold: refused without reserving room for it (18 GB here)
+      {"huge_count", header + "particles 67108864\n", "file ended after 0 of 67108864 particles", 4},
       {"short", squares("", 3), "file ended after 2 of 3 particles", 6},
       {"extra", squares("bulk 4 2 0 3 0 3 1 2 1\n"), "expected the end of the file after 2 particles", 7},
       {"kind", header + "particles 1\nwall 4 0 0 1 0 1 1 0 1\n", "particle 0: unknown kind 'wall'", 5},
