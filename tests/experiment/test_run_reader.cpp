@@ -21,12 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = gouge::testing::scratch_dir("run_reader") / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+/// A fresh, empty directory for one test.
+fs::path scratch(const std::string& name) { return gouge::testing::fresh_dir("run_reader", name); }
 
 /// A run directory holding the configuration `c` (as gouge-shear writes it) and nothing else.
 fs::path run_with(const std::string& name, const ExperimentConfig& c) {

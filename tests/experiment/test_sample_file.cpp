@@ -4,6 +4,7 @@
 #include <gouge/io/files.hpp>
 #include <gouge/sample/sample.hpp>
 
+#include "support/run_program.hpp"
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
@@ -24,12 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(GOUGE_BINARY_DIR) / "experiment_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+/// A fresh, empty directory for one test.
+fs::path scratch(const std::string& name) { return gouge::testing::fresh_dir("experiment_test", name); }
 
 /// A small sample as gouge-sample writes it.
 gouge::sample::SampleOptions small_options() {

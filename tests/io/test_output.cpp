@@ -5,6 +5,7 @@
 #include <gouge/io/progress.hpp>
 #include <gouge/io/vtk.hpp>
 
+#include "support/run_program.hpp"
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -26,12 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 /// A fresh, empty directory for one test.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(GOUGE_BINARY_DIR) / "io_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return gouge::testing::fresh_dir("io_test", name); }
 
 std::size_t file_count(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}));

@@ -3,6 +3,7 @@
 #include <gouge/io/files.hpp>
 #include <gouge/io/vtk.hpp>
 
+#include "support/run_program.hpp"
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -17,12 +18,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(GOUGE_BINARY_DIR) / "io_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+/// A fresh, empty directory for one test.
+fs::path scratch(const std::string& name) { return gouge::testing::fresh_dir("io_test", name); }
 
 /// Seven polygons with 3..7 vertices and values that are not round in binary.
 struct Particles {

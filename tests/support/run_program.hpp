@@ -58,6 +58,15 @@ inline std::filesystem::path scratch_dir(const std::string& tag) {
   return dir;
 }
 
+/// A fresh, empty folder `name` in this process's scratch folder `tag` (scratch_dir): what a
+/// test case that writes files starts from.
+inline std::filesystem::path fresh_dir(const std::string& tag, const std::string& name) {
+  const auto dir = scratch_dir(tag) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 /// Runs `program` with `args` (a shell word list, quoted by the caller where needed) through
 /// /bin/sh and returns its exit status, stdout and stderr. The output goes through two files of
 /// this process's scratch folder `run`, unique per call and removed afterwards.

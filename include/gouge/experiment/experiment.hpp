@@ -297,13 +297,12 @@ class Driver {
 
   /// One row of the time series (and, for K0 from a velocity profile, the profile's transient).
   void record() {
-    auto o = sim_.observe();
     const auto& ev = cfg_.events;
+    // the mean velocity profile over the first k0_window of strain: K0 of "profile" and
+    // "affine", and the k0_profile column beside the running baseline
+    if (state_.profiling) sim_.accumulate_profile();
+    const Observables o = sim_.observe();
     if (state_.profiling) {
-      // the mean velocity profile over the first k0_window of strain: K0 of "profile" and
-      // "affine", and the k0_profile column beside the running baseline
-      sim_.accumulate_profile();
-      o = sim_.observe();
       if (o.strain >= ev.k0_window) {
         state_.profiling = false;
         if (ev.k0_method != K0Method::baseline) {
