@@ -12,6 +12,7 @@ option(GOUGE_BUILD_PROGRAMS "Build gouge-sample, gouge-shear, gouge-stats and th
 option(GOUGE_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(GOUGE_WERROR "Treat warnings as errors" OFF)
 option(GOUGE_INSTALL "Generate the install rules" ${GOUGE_TOP_LEVEL})
+option(GOUGE_MPI "gouge-campaign's MPI executor, when CMake finds MPI (Debian: libopenmpi-dev)" ON)
 
 if(GOUGE_TOP_LEVEL)
   set(CMAKE_CXX_STANDARD 20)

@@ -1,11 +1,11 @@
 # Install rules and the relocatable CMake package: find_package(gouge CONFIG) gives gouge::core,
-# gouge::stats and gouge::experiment.
+# gouge::stats, gouge::experiment and gouge::campaign.
 include(CMakePackageConfigHelpers)
 set(GOUGE_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/gouge")
 
 install(DIRECTORY include/gouge TYPE INCLUDE)
 install(FILES "${PROJECT_BINARY_DIR}/include/gouge/version.hpp" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/gouge")
-install(TARGETS gouge_core gouge_stats gouge_experiment EXPORT gougeTargets
+install(TARGETS gouge_core gouge_stats gouge_experiment gouge_campaign EXPORT gougeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -931,6 +931,13 @@ std::string to_toml(const ExperimentConfig& config) {
   return out;
 }
 
+std::string config_value(const ExperimentConfig& config, std::string_view name) {
+  const std::vector<Field> fields = schema(config.law.keys);
+  const Field* f = find_field(fields, name);
+  if (f == nullptr) throw ConfigError("", std::string(name), 0, unknown_key_message(fields, name));
+  return f->get(config);
+}
+
 std::string to_json(const ExperimentConfig& config) {
   std::string out = "{";
   std::string_view table;

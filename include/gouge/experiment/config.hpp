@@ -213,6 +213,11 @@ void validate(const ExperimentConfig& config, std::string_view source_name);
 /// `parse_config(to_toml(c), ..., c.law.keys) == c` for every valid c.
 [[nodiscard]] std::string to_toml(const ExperimentConfig& config);
 
+/// The value of key `name` ("table.key", a [law] key included) as config.toml writes it: a number
+/// in its shortest exact form, a name in double quotes. Throws ConfigError naming the key, with
+/// the nearest known key, when there is no such key.
+[[nodiscard]] std::string config_value(const ExperimentConfig& config, std::string_view name);
+
 /// The fully resolved configuration as one JSON object {"sample": {...}, ...}.
 [[nodiscard]] std::string to_json(const ExperimentConfig& config);
 

@@ -1,0 +1,21 @@
+# gouge::campaign — grids of experiments, the local process pool and the MPI executor, the merged
+# tables. MPI (Debian's libopenmpi-dev) is used when GOUGE_MPI is ON and CMake finds it.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+target_sources(gouge_campaign PRIVATE campaign.cpp executor.cpp)
+target_link_libraries(gouge_campaign PUBLIC gouge_experiment
+                      PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+if(GOUGE_MPI)
+  enable_language(C)  # FindMPI's C component compiles a test program
+  find_package(MPI COMPONENTS C)
+endif()
+if(MPI_C_FOUND)
+  set(GOUGE_HAVE_MPI ON CACHE INTERNAL "gouge_campaign links MPI")
+  target_sources(gouge_campaign PRIVATE mpi.cpp)
+  target_link_libraries(gouge_campaign PRIVATE MPI::MPI_C)
+  message(STATUS "gouge-campaign: MPI executor with ${MPI_C_LIBRARY_VERSION_STRING}")
+else()
+  set(GOUGE_HAVE_MPI OFF CACHE INTERNAL "gouge_campaign links MPI")
+  target_sources(gouge_campaign PRIVATE no_mpi.cpp)
+  message(STATUS "gouge-campaign: no MPI (GOUGE_MPI=${GOUGE_MPI}); local pool only")
+endif()

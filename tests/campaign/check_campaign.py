@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""End-to-end check of gouge-campaign on its miniature campaign (--print-example).
+
+    check_campaign.py GOUGE_CAMPAIGN WORKDIR [MPIRUN]
+
+- the local pool on two processes makes the four runs and the merged tables;
+- a second call has nothing to do and leaves the tables as they were;
+- a campaign stopped by SIGTERM in the middle of a run continues from the checkpoints and gives
+  byte-identical tables;
+- raising the strain extends the finished runs, keeping the events they had;
+- under `mpirun -np 2` (when MPIRUN is given) the catalogue is byte-identical to the pool's;
+- bad campaign files are refused with the file, line and key, and nothing is written.
+Exits non-zero on the first failed check.
+"""
+import csv
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+exe, work = sys.argv[1], Path(sys.argv[2])
+mpirun = sys.argv[3] if len(sys.argv) > 3 else ""
+shutil.rmtree(work, ignore_errors=True)
+work.mkdir(parents=True)
+
+
+def check(ok, what):
+    if not ok:
+        print(f"FAILED: {what}", file=sys.stderr)
+        sys.exit(1)
+    print(f"ok: {what}")
+
+
+def run(*args, env=None, expect=0):
+    r = subprocess.run([exe, *map(str, args)], capture_output=True, text=True, env=env)
+    if r.returncode != expect:
+        print(r.stdout, r.stderr, file=sys.stderr)
+    check(r.returncode == expect, f"gouge-campaign {' '.join(map(str, args))} exits {expect} (got {r.returncode})")
+    return r
+
+
+def rows(path):
+    with open(path) as f:
+        return [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+
+
+example = run("--print-example").stdout
+mini = work / "mini.toml"
+mini.write_text(example)
+
+# the local pool
+a = work / "a"
+out = run(mini, "--out", a, "--jobs", 2, "--progress-every", 0).stdout
+check("4 of 4 runs to make" in out, "the pool starts the four runs")
+runs = rows(a / "runs.csv")
+check(len(runs) == 4 and all(r["status"] == "done" for r in runs), "runs.csv lists four finished runs")
+events = sum(int(r["n_events"]) for r in runs)
+catalogue = rows(a / "catalogue.csv")
+check(events > 0 and len(catalogue) == events, f"the catalogue holds every run's events ({events})")
+for r in runs:
+    own = rows(a / "runs" / r["run"] / "events.csv")
+    mine = [c for c in catalogue if c["run"] == r["run"]]
+    check(len(own) == len(mine) and all(o["start_time"] == m["start_time"] for o, m in zip(own, mine)),
+          f"the catalogue rows of {r['run']} are its events.csv")
+    check(all(m["sample.seed"] == r["sample.seed"] for m in mine), f"the catalogue carries {r['run']}'s keys")
+intervals = rows(a / "intervals.csv")
+check(len(intervals) > 100 and {r["avalanche_starts"] for r in intervals} <= {"0", "1"}, "intervals.csv has the intervals")
+check((a / "campaign.toml").read_text() == example, "DIR/campaign.toml is the campaign as run")
+tables = {n: (a / n).read_bytes() for n in ("catalogue.csv", "intervals.csv")}
+
+# nothing left to do
+out = run(mini, "--out", a).stdout
+check("0 of 4 runs to make" in out, "a finished campaign has nothing to do")
+check(all((a / n).read_bytes() == b for n, b in tables.items()), "and its tables stay the same")
+listing = run(mini, "--out", a, "--list").stdout
+check(listing.count(" done ") == 4, "--list shows the four runs done")
+
+# stopped in the middle of a run, then continued
+b = work / "b"
+p = subprocess.Popen([exe, mini, "--out", b, "--jobs", "1", "--progress-every", "0"], stdout=subprocess.PIPE,
+                     stderr=subprocess.PIPE, text=True)
+first = b / "runs" / "lambda=1.0_orientation=H_seed=1" / "summary.json"
+deadline = time.time() + 120
+while not first.exists() and time.time() < deadline and p.poll() is None:
+    time.sleep(0.05)
+p.send_signal(signal.SIGTERM)
+stdout, stderr = p.communicate()
+check(p.returncode == 130, f"SIGTERM stops the campaign with status 130 (got {p.returncode}: {stderr})")
+check("continue from their checkpoints" in stdout, "and says the runs continue next time")
+run(mini, "--out", b, "--progress-every", 0)
+check(all((b / n).read_bytes() == v for n, v in tables.items()), "the continued campaign's tables are byte-identical")
+
+# extended to a larger strain
+c = work / "c"
+shutil.copytree(a, c)
+longer = work / "longer.toml"
+longer.write_text(example.replace("strain = 0.2 ", "strain = 0.25 "))
+run(longer, "--out", c, "--progress-every", 0)
+runs_c = rows(c / "runs.csv")
+check(all(r["status"] == "done" and abs(float(r["strain"]) - 0.25) < 1e-9 for r in runs_c), "the runs are extended to 0.25")
+old = [l for l in (a / "catalogue.csv").read_text().splitlines()]
+new = (c / "catalogue.csv").read_text().splitlines()
+for r in runs:
+    o = [l for l in old if l.startswith(r["run"] + ",")]
+    n = [l for l in new if l.startswith(r["run"] + ",")]
+    check(n[: len(o)] == o, f"{r['run']} keeps its events when extended")
+
+# MPI ranks
+if mpirun:
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    d = work / "d"
+    r = subprocess.run([mpirun, "--oversubscribe", "-np", "2", exe, mini, "--out", d], capture_output=True, text=True, env=env)
+    if r.returncode != 0:
+        print(r.stdout, r.stderr, file=sys.stderr)
+    check(r.returncode == 0, "mpirun -np 2 gouge-campaign exits 0")
+    check("rank 1 of 2" in r.stdout, "the runs are shared over two ranks")
+    check(all((d / n).read_bytes() == v for n, v in tables.items()), "the MPI catalogue and intervals are byte-identical")
+
+# bad input: message with file, line and key; nothing written
+bad = work / "bad.toml"
+bad.write_text(example.replace("strain = 0.2 ", "strain = 0.2\nspeed = 3 "))
+e = work / "e"
+r = run(bad, "--out", e, expect=2)
+line = example[: example.index("strain = 0.2 ")].count("\n") + 2
+check(f"{bad}:{line}: campaign.speed: unknown key" in r.stderr, f"an unknown key is named with its line ({r.stderr.strip()})")
+bad.write_text(example.replace('values = [1, 2]', 'values = [1, -2]'))
+r = run(bad, "--out", e, expect=2)
+check("sample.seed" in r.stderr, f"a value the schema refuses is named ({r.stderr.strip()})")
+check(not e.exists(), "nothing is written for a bad campaign")
+r = run(mini, "--out", a, "--only", "nine", expect=2)
+check("--only nine: no run of that id" in r.stderr, "--only names a run that does not exist")
+print("all checks passed")
