@@ -4,7 +4,7 @@
     benchmarks/campaign_scaling.py GOUGE_CAMPAIGN [--jobs N] [--seeds S] [--mpirun PATH] [--work DIR]
 
 The campaign is the miniature one of `gouge-campaign --print-example` with S seeds (2 S runs of
-an 8x8 sample to strain 0.2). Each executor starts from an empty directory. Prints one line per
+an 8x8 sample to strain 0.5). Each executor starts from an empty directory. Prints one line per
 executor (wall seconds, runs per hour, ratio to one process) and checks that every executor's
 catalogue is byte-identical to the one-process pool's. Run it on an otherwise idle machine.
 """

@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
                      ->take_all();
   app.add_flag("--list", do_list, "list the runs, their state and directory names, and exit");
   app.add_flag("--merge", do_merge, "write the merged tables from the runs as they are, and exit");
-  app.add_flag("--print-example", print_example, "print a miniature campaign (about half a minute on one core) and exit");
+  app.add_flag("--print-example", print_example, "print a miniature campaign (4 runs, about 20 s on one core) and exit");
   o_only->excludes(o_jobs);
   try {
     app.parse(argc, argv);

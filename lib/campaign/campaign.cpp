@@ -23,23 +23,26 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::string_view example_text = R"(# A miniature campaign (gouge-campaign --print-example): two configurations x two Voronoi
-# seeds of an 8x8 sample to strain 0.2, about half a minute on one core. docs/campaign.md.
+# seeds of an 8x8 sample, sheared ten times faster than the default to strain 0.5 (10 to 20
+# events per run), about 20 s on one core. docs/campaign.md.
 #   gouge-campaign --print-example > mini.toml && gouge-campaign mini.toml --out mini
 
 [campaign]
 base = ""          # experiment TOML every run starts from ("" = the embedded default)
-strain = 0.2       # run.strain of every run; raise it to extend the finished runs
+strain = 0.5       # run.strain of every run; raise it to extend the finished runs
 dgamma = 0.0016    # strain per interval of intervals.csv (the paper's)
 
 [set]              # keys set in every run, before the grid's own
 sample.nx = 8
 sample.ny = 8
-events.baseline_window = 100.0
+run.shear_rate = 1.25e-3           # 10x the default: the same strain in a tenth of the steps
+events.baseline_window = 40.0      # the default's 0.05 of strain at this rate
+events.min_quiet_gap = 0.5
 events.transient_strain = 0.05
-output.timeseries_every = 640
+output.timeseries_every = 64       # 5 rows per interval of dgamma
 output.snapshot_every = 0
 output.snapshots_before_events = 1
-output.checkpoint_every = 50000
+output.checkpoint_every = 10000
 
 [[grid]]
 axes = [

@@ -59,7 +59,7 @@ runs = rows(a / "runs.csv")
 check(len(runs) == 4 and all(r["status"] == "done" for r in runs), "runs.csv lists four finished runs")
 events = sum(int(r["n_events"]) for r in runs)
 catalogue = rows(a / "catalogue.csv")
-check(events > 0 and len(catalogue) == events, f"the catalogue holds every run's events ({events})")
+check(all(int(r["n_events"]) > 0 for r in runs) and len(catalogue) == events, f"the catalogue holds every run's events ({events})")
 for r in runs:
     own = rows(a / "runs" / r["run"] / "events.csv")
     mine = [c for c in catalogue if c["run"] == r["run"]]
@@ -97,10 +97,10 @@ check(all((b / n).read_bytes() == v for n, v in tables.items()), "the continued 
 c = work / "c"
 shutil.copytree(a, c)
 longer = work / "longer.toml"
-longer.write_text(example.replace("strain = 0.2 ", "strain = 0.25 "))
+longer.write_text(example.replace("strain = 0.5 ", "strain = 0.6 "))
 run(longer, "--out", c, "--progress-every", 0)
 runs_c = rows(c / "runs.csv")
-check(all(r["status"] == "done" and abs(float(r["strain"]) - 0.25) < 1e-9 for r in runs_c), "the runs are extended to 0.25")
+check(all(r["status"] == "done" and abs(float(r["strain"]) - 0.6) < 1e-9 for r in runs_c), "the runs are extended to 0.6")
 old = [l for l in (a / "catalogue.csv").read_text().splitlines()]
 new = (c / "catalogue.csv").read_text().splitlines()
 for r in runs:
@@ -121,10 +121,10 @@ if mpirun:
 
 # bad input: message with file, line and key; nothing written
 bad = work / "bad.toml"
-bad.write_text(example.replace("strain = 0.2 ", "strain = 0.2\nspeed = 3 "))
+bad.write_text(example.replace("strain = 0.5 ", "strain = 0.5\nspeed = 3 "))
 e = work / "e"
 r = run(bad, "--out", e, expect=2)
-line = example[: example.index("strain = 0.2 ")].count("\n") + 2
+line = example[: example.index("strain = 0.5 ")].count("\n") + 2
 check(f"{bad}:{line}: campaign.speed: unknown key" in r.stderr, f"an unknown key is named with its line ({r.stderr.strip()})")
 bad.write_text(example.replace('values = [1, 2]', 'values = [1, -2]'))
 r = run(bad, "--out", e, expect=2)

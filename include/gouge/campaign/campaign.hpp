@@ -65,7 +65,8 @@ struct Campaign {
 [[nodiscard]] Campaign load_campaign(const std::filesystem::path& path);
 
 /// The miniature campaign of `gouge-campaign --print-example`: two configurations (λ = 1 and
-/// λ = 2.3 H) × two seeds of an 8×8 sample to strain 0.2, about half a minute on one core.
+/// λ = 2.3 H) × two seeds of an 8×8 sample sheared at 10× the default rate to strain 0.5
+/// (10–20 events per run), about 20 s on one core.
 [[nodiscard]] std::string_view example_campaign_text();
 
 /// Where a run stands.
