@@ -25,7 +25,7 @@ function(gouge_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300 ${cost})
 endfunction()
 
-foreach(module IN ITEMS geometry sample contact neighbor integrate boundary sim io stats experiment programs figures)
+foreach(module IN ITEMS geometry sample contact neighbor integrate boundary sim io stats experiment programs figures report)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()
