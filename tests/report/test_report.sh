@@ -4,7 +4,8 @@
 # literal damping, so that every section has data. Asserts that reproduction.md has a section per
 # figure and for both checks, that every PNG it references exists and is not empty, that the page
 # is the same when made twice, and that bad input (no results directory; a run without events.csv)
-# exits non-zero with a message naming the path and leaves the previous page untouched.
+# exits non-zero with a message naming the path and leaves the previous page untouched; and, on a
+# campaign without the Δt/2 and damping runs, that both checks say "not yet run" and name the entry.
 #
 #   tests/report/test_report.sh REPORT_SCRIPT BUILD_DIR FIXTURE_RUN WORK_DIR
 set -euo pipefail
@@ -57,6 +58,16 @@ grep -q '/tmp\|'"$work" "$md" && fail "$md mentions a temporary path"
 cp "$md" "$work/first.md"
 run_report --results "$work/campaign" --out "$docs" >/dev/null 2>&1 || fail "second run failed"
 cmp -s "$md" "$work/first.md" || { diff "$work/first.md" "$md" | head -20 >&2; fail "the page differs between two runs"; }
+
+# Without the Δt/2 and damping runs both checks say "not yet run" and name the campaign file's entry.
+mkdir -p "$work/short/runs"
+cp -r "$runs/default" "$runs/seed2" "$work/short/runs/"
+printf '[campaign]\nstrain = 0.3\n\n[[grid]]\naxes = [ { key = "run.dt", values = [0.0025] } ]\n' >"$work/short/campaign.toml"
+run_report --results "$work/short" --out "$work/docs_short" >/dev/null 2>"$work/stderr_short" \
+  || { cat "$work/stderr_short" >&2; fail "scripts/report on the campaign without checks exited non-zero"; }
+grep -q "Not yet run. It is the campaign's grid 1 (\`run.dt = 0.0025\`" "$work/docs_short/reproduction.md" \
+  || fail "the Δt section does not name grid 1 of campaign.toml"
+grep -q 'has no entry for it' "$work/docs_short/reproduction.md" || fail "the damping section does not say the entry is missing"
 
 # Bad input: no results directory.
 if run_report --results "$work/nowhere" --out "$work/docs2" 2>"$work/err1"; then fail "a missing results directory exited 0"; fi
