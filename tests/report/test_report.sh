@@ -56,8 +56,13 @@ done < <(grep -o '!\[[^]]*\]([^)]*)' "$md" | sed -E 's/.*\((.*)\)/\1/')
 grep -q '/tmp\|'"$work" "$md" && fail "$md mentions a temporary path"
 # The same inputs give the same page.
 cp "$md" "$work/first.md"
-run_report --results "$work/campaign" --out "$docs" >/dev/null 2>&1 || fail "second run failed"
+run_report --results "$work/campaign" --out "$docs" --keep "$work/keep" >/dev/null 2>&1 || fail "second run failed"
 cmp -s "$md" "$work/first.md" || { diff "$work/first.md" "$md" | head -20 >&2; fail "the page differs between two runs"; }
+[[ -s "$work/keep/6a/fig06_fits.csv" && -s "$work/keep/8/fig08_fits.csv" ]] || fail "--keep did not keep the CSV files"
+if run_report --results "$work/campaign" --out "$docs" --keep "$runs" 2>"$work/err0"; then
+  fail "--keep on a directory it did not make exited 0"
+fi
+[[ -d "$runs/default" ]] || fail "--keep replaced a directory it did not make"
 
 # Without the Δt/2 and damping runs both checks say "not yet run" and name the campaign file's entry.
 mkdir -p "$work/short/runs"
