@@ -52,7 +52,7 @@ for section in "Fig. 2:" "Fig. 4:" "Fig. 5:" "Fig. 6a:" "Fig. 6b:" "Fig. 7a:" "F
   grep -q "^## .*$section\|^$section" "$md" || fail "$md: no section '$section'"
 done
 grep -q '| testbox |' "$md" || fail "$md: the machine of runs.csv is not in the runs table"
-grep -q 'Not started yet (runs.csv: status new): `fresh`' "$md" || fail "$md: the run not started is not listed"
+grep -q 'Not started yet (no output, or status new in runs.csv): `fresh`' "$md" || fail "$md: the run not started is not listed"
 grep -q 'Left out, not enough data: .*seed 3 (0 steady events)' "$md" || fail "$md: the run without events is not left out"
 grep -q 'Not yet run' "$md" && fail "$md: a check says 'not yet run' though the campaign has both runs"
 n=0
