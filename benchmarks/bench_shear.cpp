@@ -8,16 +8,28 @@
 // has left (the figure to quote for steady shear: Verlet is the default integrator; BM_Shear's
 // rows compare builds).
 // BM_OverlapContacts: overlap() alone on the sheared 16 × 16 sample's contacts (the step's own pairs).
+// BM_ShearSize: the steady step of 16 × 16 to 128 × 128 with the phase clocks on: time per
+// particle-step, contacts per particle, Verlet-list builds per 1000 steps and the phase shares
+// (docs/performance.md, "Cost and size").
+//
+// The steady transient is 100,000 steps at every size (strain 0.625); at 128 × 128 that is minutes.
+// With GOUGE_BENCH_STATE=DIR set, each state after its transient is kept in DIR as a checkpoint
+// (exact: the restored simulation continues bit for bit) and read back by later runs:
+//   GOUGE_BENCH_STATE=/tmp/bench-state bench_shear --benchmark_filter=BM_ShearSize
 #include <gouge/boundary/shear_cell.hpp>
 #include <gouge/geometry/box.hpp>
 #include <gouge/geometry/overlap.hpp>
+#include <gouge/io/archive.hpp>
 #include <gouge/sample/sample.hpp>
 #include <gouge/sim/simulation.hpp>
 
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
+#include <string>
 #include <memory>
 #include <utility>
 
@@ -48,7 +60,27 @@ gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n, std::uint64_t transi
     // on which integrator moves the particles.
     p.check_time_step = false;
     slot = std::make_unique<gouge::Simulation<gouge::DefaultLaw, Integ>>(gouge::sample::generate(so), p);
+    // the state after the transient, from GOUGE_BENCH_STATE's directory when it is there
+    const char* dir = std::getenv("GOUGE_BENCH_STATE");
+    const std::string kind = "bench_shear state";
+    std::filesystem::path file;
+    if (dir != nullptr && *dir != 0) {
+      file = std::filesystem::path(dir) / ("shear_" + std::string(Integ::name) + "_" + std::to_string(n) + "_" +
+                                           std::to_string(transient) + ".bin");
+      if (std::filesystem::exists(file)) {
+        gouge::io::BinaryReader r(file, kind, 1);
+        slot->serialize(r);
+        r.finish();
+        return *slot;
+      }
+    }
     slot->run(transient);
+    if (!file.empty()) {
+      std::filesystem::create_directories(file.parent_path());
+      gouge::io::BinaryWriter w(kind, 1);
+      slot->serialize(w);
+      w.commit(file);
+    }
   }
   return *slot;
 }
@@ -74,6 +106,19 @@ void time_steps(benchmark::State& state, Sim& sim, bool phases) {
   }
 }
 
+/// The steady step at one size with the phase clocks on, per particle (see the file's comment).
+template <class Integ>
+void BM_ShearSize(benchmark::State& state) {
+  auto& sim = sheared<Integ>(static_cast<int>(state.range(0)), steady_transient_steps);
+  const std::uint64_t builds = sim.observe_scalars().neighbor_builds;
+  time_steps(state, sim, true);
+  const double n = static_cast<double>(sim.size());
+  const double steps = static_cast<double>(state.iterations());
+  state.counters["particle_step"] = benchmark::Counter(steps * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["pairs_per_particle"] = static_cast<double>(sim.pairs().size()) / n;
+  state.counters["builds_per_1000"] = 1000.0 * static_cast<double>(sim.observe_scalars().neighbor_builds - builds) / steps;
+}
+
 template <class Integ>
 void BM_Shear(benchmark::State& state) {
   time_steps(state, sheared<Integ>(static_cast<int>(state.range(0))), state.range(1) != 0);
@@ -90,8 +135,9 @@ void BM_ShearSteady(benchmark::State& state) {
 
 /// The Gear5 step of BM_Shear for instruction counts (docs/performance.md, "Dynamics"):
 ///   valgrind --tool=callgrind --toggle-collect='*shear_step_once*' bench_shear --benchmark_filter=BM_ShearStep
+/// BM_ShearStep/N/1: the steady step (after BM_ShearSteady's transient; GOUGE_BENCH_STATE applies).
 void BM_ShearStep(benchmark::State& state) {
-  auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)));
+  auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)), state.range(1) != 0 ? steady_transient_steps : transient_steps);
   for (auto _ : state) shear_step_once(sim);
 }
 
@@ -136,5 +182,7 @@ BENCHMARK(BM_Shear<gouge::Gear5>)->Args({16, 0})->Args({32, 0})->Args({16, 1})->
 BENCHMARK(BM_Shear<gouge::VelocityVerlet>)->Args({16, 0})->Args({32, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearSteady<gouge::Gear5>)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearSteady<gouge::VelocityVerlet>)->Arg(16)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ShearStep)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShearSize<gouge::Gear5>)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond);
+// Args: {lattice size, steady}
+BENCHMARK(BM_ShearStep)->Args({16, 0})->Args({16, 1})->Args({32, 1})->Args({64, 1})->Args({128, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverlapContacts)->Arg(16);
