@@ -145,8 +145,8 @@ void BM_ShearStep(benchmark::State& state) {
 /// given, j's periodic image next to i): the kernel on the simulation's own pairs, which differ from
 /// bench_overlap's (neighbouring cells share a face of about their own length, so the overlap
 /// reaches both corners of it and needs more clips).
-void BM_OverlapContacts(benchmark::State& state) {
-  const auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)));
+void overlap_contacts(benchmark::State& state, const gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>& sim,
+                      int copies = 1) {
   struct Contact {
     gouge::geometry::Polygon a, b;
     gouge::geometry::Box box_a, box_b;
@@ -166,6 +166,9 @@ void BM_OverlapContacts(benchmark::State& state) {
     state.SkipWithError("no contacts");
     return;
   }
+  const std::size_t distinct = contacts.size();
+  for (int c = 1; c < copies; ++c)
+    for (std::size_t k = 0; k < distinct; ++k) contacts.push_back(contacts[k]);
   std::size_t k = 0;
   for (auto _ : state) {
     const Contact& c = contacts[k];
@@ -173,6 +176,19 @@ void BM_OverlapContacts(benchmark::State& state) {
     benchmark::DoNotOptimize(gouge::geometry::overlap(c.a.vertices(), c.box_a, c.b.vertices(), c.box_b));
   }
   state.counters["contacts"] = static_cast<double>(contacts.size());
+}
+
+void BM_OverlapContacts(benchmark::State& state) {
+  overlap_contacts(state, sheared<gouge::Gear5>(static_cast<int>(state.range(0))));
+}
+
+/// The same on the steady sample of each size (GOUGE_BENCH_STATE applies), the cycle of its
+/// contacts repeated range(1) times: 16/4 has as many contacts (and bytes) as 32/1 but a quarter
+/// of the distinct ones, which tells the branch predictor's part (it learns a short cycle) from
+/// the caches'.
+void BM_OverlapContactsSteady(benchmark::State& state) {
+  overlap_contacts(state, sheared<gouge::Gear5>(static_cast<int>(state.range(0)), steady_transient_steps),
+                   static_cast<int>(state.range(1)));
 }
 
 }  // namespace
@@ -186,3 +202,4 @@ BENCHMARK(BM_ShearSize<gouge::Gear5>)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit
 // Args: {lattice size, steady}
 BENCHMARK(BM_ShearStep)->Args({16, 0})->Args({16, 1})->Args({32, 1})->Args({64, 1})->Args({128, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverlapContacts)->Arg(16);
+BENCHMARK(BM_OverlapContactsSteady)->Args({16, 1})->Args({16, 4})->Args({16, 16})->Args({32, 1})->Args({64, 1});
