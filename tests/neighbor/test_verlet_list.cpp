@@ -157,3 +157,60 @@ TEST_CASE("Verlet list refuses positions it cannot grid with NeighborInputError,
   CHECK_NOTHROW(list.build(good.input()));  // still usable
   CHECK(list.builds() == 2);
 }
+
+TEST_CASE("needs_rebuild: two displacements that together close the skin, turns never", "[neighbor]") {
+  // four particles in a row, circles 0.5 apart beyond the skin of 0.2 except for neighbours
+  Config c;
+  c.x = {0.0, 2.7, 5.4, 8.1};
+  c.y = {0.0, 0.0, 0.0, 0.0};
+  c.theta = {0.0, 0.0, 0.0, 0.0};
+  c.radius = {1.0, 1.0, 1.0, 1.0};
+  c.group = {0, 0, 0, 0};
+  const double skin = 0.8;
+  gouge::VerletList list(20.0, skin);
+  list.build(c.input());
+  REQUIRE(list.pairs().size() == 3);  // gaps of 0.7 < skin between neighbours
+  Config moved = c;
+  for (double& t : moved.theta) t += 3.0;  // any turn: the polygons stay inside their circles
+  CHECK_FALSE(list.needs_rebuild(moved.input()));
+  moved.x[0] += 0.7;  // one particle alone may close most of the skin: nobody else moved
+  CHECK_FALSE(list.needs_rebuild(moved.input()));
+  moved.y[3] += 0.09;  // 0.7 + 0.09 < the skin: still complete
+  CHECK_FALSE(list.needs_rebuild(moved.input()));
+  moved.y[3] += 0.03;  // 0.7 + 0.12 > the skin
+  CHECK(list.needs_rebuild(moved.input()));
+  moved = c;
+  moved.x[1] += 0.41;  // two particles, 0.41 each: 0.82 > the skin
+  moved.y[2] -= 0.41;
+  CHECK(list.needs_rebuild(moved.input()));
+  moved.y[2] += 0.05;  // 0.41 + 0.36 < the skin
+  CHECK_FALSE(list.needs_rebuild(moved.input()));
+}
+
+TEST_CASE("Verlet list stays complete under a few fast particles among slow ones", "[neighbor]") {
+  // the criterion that counts the two largest displacements lets one particle run ahead of
+  // the others: every pair in contact must still be listed
+  std::mt19937_64 rng(11);
+  const double width = 14.0, height = 9.0, skin = 0.3;
+  Config c = random_config(rng, 240, width, height);
+  gouge::VerletList list(width, skin);
+  list.build(c.input());
+  int rebuilds = 0;
+  for (int step = 0; step < 600; ++step) {
+    for (std::size_t k = 0; k < c.x.size(); ++k) {
+      const double speed = k % 40 == 3 ? 0.05 : 0.002;  // one particle in 40 is fast
+      c.x[k] += speed * (uniform(rng) - 0.5);
+      c.y[k] += speed * (uniform(rng) - 0.5);
+      c.theta[k] += 0.2 * (uniform(rng) - 0.5);
+    }
+    if (list.needs_rebuild(c.input())) {
+      list.build(c.input());
+      ++rebuilds;
+    }
+    for (const auto& p : brute_force(c, width, 0.0)) {
+      const bool listed = std::binary_search(list.pairs().begin(), list.pairs().end(), p);
+      if (!listed) FAIL("pair " << p.i << "-" << p.j << " missing at step " << step);
+    }
+  }
+  CHECK(rebuilds > 0);
+}
