@@ -136,31 +136,23 @@ void VerletList::build(const NeighborInput& in) {
 bool VerletList::needs_rebuild(const NeighborInput& in) const noexcept {
   const std::size_t n = in.x.size();
   if (builds_ == 0 || x_ref_.size() != n) return true;
-  // A pair left out had its circles more than the skin apart at the build; their gap has closed
-  // by at most the sum of the two centres' displacements since (a turn about the centre keeps a
-  // polygon inside its circle), so the list stays complete while the two largest displacements
-  // add up to no more than the skin. Usually they are far from it: |Δx| + |Δy| ≥ |Δr| (also after
-  // the round-off of the exact test below, with the margin) decides that without a square root.
-  const double bound = skin_ * (1.0 - 1e-12);
-  // (a NaN is passed over, as it compares false: the step's finiteness check reports it)
-  const auto two_largest = [&](auto&& displacement) {
-    double first = 0.0, second = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double d = displacement(k);
-      if (d > second) {
-        second = d > first ? first : d;
-        first = d > first ? d : first;
-      }
-    }
-    return first + second;
-  };
-  const double cheap = two_largest([&](std::size_t k) { return std::abs(in.x[k] - x_ref_[k]) + std::abs(in.y[k] - y_ref_[k]); });
-  if (cheap <= bound) return false;
-  const double exact = two_largest([&](std::size_t k) {
+  const double limit = 0.5 * skin_;
+  // Usually no particle is near the limit: |Δx| + |Δy| ≥ |Δr| (also after the round-off of the
+  // exact test below, with the margin) decides that without a square root.
+  bool near = false;
+  const double bound = limit * (1.0 - 1e-12);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double d = std::abs(in.x[k] - x_ref_[k]) + std::abs(in.y[k] - y_ref_[k]) +
+                     in.radius[k] * std::abs(in.theta[k] - theta_ref_[k]);
+    near = near || !(d <= bound);
+  }
+  if (!near) return false;
+  for (std::size_t k = 0; k < n; ++k) {
     const double dx = in.x[k] - x_ref_[k], dy = in.y[k] - y_ref_[k];
-    return std::sqrt(dx * dx + dy * dy);
-  });
-  return exact > skin_;
+    const double d = std::sqrt(dx * dx + dy * dy) + in.radius[k] * std::abs(in.theta[k] - theta_ref_[k]);
+    if (d > limit) return true;
+  }
+  return false;
 }
 
 }  // namespace gouge

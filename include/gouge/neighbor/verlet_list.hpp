@@ -67,10 +67,9 @@ struct NeighborInput {
 /// Verlet list over a cell grid, periodic in x with period `width`.
 ///
 /// Pairs whose bounding circles come closer than the skin are listed. The list stays complete
-/// while no two particles' centres have moved by more than the skin together since the build
-/// (|Δr_i| + |Δr_j| ≤ skin for the two largest displacements; a turn about the centre keeps a
-/// polygon inside its circle); needs_rebuild() checks that. Building costs O(N) plus a sort of
-/// each particle's few neighbours; buffers are kept, so a steady state allocates nothing.
+/// while every particle's vertices moved less than skin/2 since the build (vertex displacement
+/// bound |Δx| + r|Δθ|); needs_rebuild() checks that. Building costs O(N) plus a sort of each
+/// particle's few neighbours; buffers are kept, so a steady state allocates nothing.
 class VerletList {
  public:
   /// Period in x (m) and skin (m). Throws std::invalid_argument if either is not positive.
@@ -83,9 +82,8 @@ class VerletList {
   /// 2^24 ranges or more in y (the grid could not be indexed). The list is unchanged then.
   void build(const NeighborInput& in);
 
-  /// True when the two largest centre displacements since the last build add up to more than
-  /// the skin (or when nothing was built yet or the particle count changed). Orientations are
-  /// not used (the reference keeps them for checkpoints).
+  /// True when some particle's vertices may have moved more than skin/2 since the last build
+  /// (or when nothing was built yet or the particle count changed).
   [[nodiscard]] bool needs_rebuild(const NeighborInput& in) const noexcept;
 
   /// The candidate pairs, sorted by (i, j).

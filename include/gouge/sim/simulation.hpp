@@ -4,8 +4,7 @@
 ///
 /// The particle store is a structure of arrays in sample order. Each step:
 ///   1. the integrator predicts all degrees of freedom; the wall layers are put on their lines;
-///   2. the Verlet list is rebuilt if two particles may have closed the skin (neighbor/verlet_list.hpp;
-///      histories and the pairs' separations carried over);
+///   2. the Verlet list is rebuilt if some particle moved more than skin/2 (histories carried over);
 ///   3. world-frame vertices and boxes are computed once per particle;
 ///   4. every listed pair is tested (box; for a pair apart in the last step, the separating axis
 ///      found then, skipped while the pair was apart along it by more than its vertices have moved
@@ -614,29 +613,20 @@ class Simulation {
     list_.build(neighbor_input());
     carry_over<Record>(pairs_before_, records_, list_.pairs(), records_next_, Record{});
     std::swap(records_, records_next_);
-    // the separations of the pairs that stay are still lower bounds (the vertex motion since
-    // they were measured is counted as before), so that the next step need not test them again
-    carry_over<PairCache>(pairs_before_, pair_cache_, list_.pairs(), pair_cache_next_, PairCache{});
-    std::swap(pair_cache_, pair_cache_next_);
-    set_effective_masses();
+    reset_pair_cache();
   }
 
   /// Sets up the per-pair cache for the current pair list (effective masses; separations unknown)
-  /// and forgets the vertex motion: after the set-up and after a restore.
+  /// and forgets the vertex motion: after a rebuild and after a restore.
   void reset_pair_cache() {
-    pair_cache_.assign(list_.pairs().size(), PairCache{});
-    set_effective_masses();
-    last_q_.clear();
-  }
-
-  /// The effective mass of every pair of the list, into the pair cache.
-  void set_effective_masses() noexcept {
     const auto pairs = list_.pairs();
+    pair_cache_.resize(pairs.size());
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const std::uint32_t i = pairs[p].i, j = pairs[p].j;
       const double inv_sum = inv_mass_[i] + inv_mass_[j];
-      pair_cache_[p].m_eff = inv_sum > 0 ? 1.0 / inv_sum : mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
+      pair_cache_[p] = {0.0, 0.0, inv_sum > 0 ? 1.0 / inv_sum : mass_[i] * mass_[j] / (mass_[i] + mass_[j])};
     }
+    last_q_.clear();
   }
 
   // world_[k] has body_[k]'s vertex count (set-up copies body_), so only the vertices are written.
@@ -922,7 +912,7 @@ class Simulation {
     double shift = 0;  ///< the image shift the distance was measured with
     double m_eff = 0;  ///< effective mass m_i m_j/(m_i + m_j) (kg; a wall counts as infinitely heavy)
   };
-  std::vector<PairCache> pair_cache_, pair_cache_next_;
+  std::vector<PairCache> pair_cache_;
   std::vector<double> motion_, last_q_;  // per particle vertex motion bound; positions at the last update_world
   std::vector<NeighborPair> pairs_before_;
   std::uint64_t step_ = 0;
