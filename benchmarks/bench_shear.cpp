@@ -10,7 +10,7 @@
 // BM_OverlapContacts: overlap() alone on the sheared 16 × 16 sample's contacts (the step's own pairs).
 // BM_ShearSize: the steady step of 16 × 16 to 128 × 128 with the phase clocks on: time per
 // particle-step, contacts per particle, Verlet-list builds per 1000 steps and the phase shares
-// (docs/performance.md, "Cost and size").
+// (docs/performance.md, "Dynamics: cost and size").
 //
 // The steady transient is 100,000 steps at every size (strain 0.625); at 128 × 128 that is minutes.
 // With GOUGE_BENCH_STATE=DIR set, each state after its transient is kept in DIR as a checkpoint
@@ -134,7 +134,7 @@ void BM_ShearSteady(benchmark::State& state) {
 [[gnu::noinline]] void shear_step_once(gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>& sim) { sim.step(); }
 
 /// The Gear5 step of BM_Shear for instruction counts (docs/performance.md, "Dynamics"):
-///   valgrind --tool=callgrind --toggle-collect='*shear_step_once*' bench_shear --benchmark_filter=BM_ShearStep
+///   valgrind --tool=callgrind --toggle-collect='*shear_step_once*' bench_shear --benchmark_filter='BM_ShearStep/16/0$'
 /// BM_ShearStep/N/1: the steady step (after BM_ShearSteady's transient; GOUGE_BENCH_STATE applies).
 void BM_ShearStep(benchmark::State& state) {
   auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)), state.range(1) != 0 ? steady_transient_steps : transient_steps);
@@ -202,4 +202,4 @@ BENCHMARK(BM_ShearSize<gouge::Gear5>)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit
 // Args: {lattice size, steady}
 BENCHMARK(BM_ShearStep)->Args({16, 0})->Args({16, 1})->Args({32, 1})->Args({64, 1})->Args({128, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverlapContacts)->Arg(16);
-BENCHMARK(BM_OverlapContactsSteady)->Args({16, 1})->Args({16, 4})->Args({16, 16})->Args({32, 1})->Args({64, 1});
+BENCHMARK(BM_OverlapContactsSteady)->Args({16, 1})->Args({16, 4})->Args({16, 16})->Args({32, 1})->Args({64, 1})->Args({128, 1});
