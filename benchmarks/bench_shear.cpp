@@ -1,7 +1,10 @@
 // Steps per second of Simulation<DefaultLaw, Gear5> (and Verlet) on the paper's isotropic samples
 // in steady shear: the sample is sheared through a transient first, then timed.
 //
-//   bench_shear --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   bench_shear --benchmark_filter='BM_Shear(Steady)?<' --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// (without a filter every row runs, with the transients of 64 × 64 and 128 × 128: most of an hour,
+// unless GOUGE_BENCH_STATE holds their states)
 //
 // Counters: steps_per_s, contacts_per_particle, and the share of each phase of the step.
 // BM_ShearSteady: the 16 × 16 step after a transient five times longer, which the contact network
