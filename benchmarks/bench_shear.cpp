@@ -1,23 +1,38 @@
 // Steps per second of Simulation<DefaultLaw, Gear5> (and Verlet) on the paper's isotropic samples
 // in steady shear: the sample is sheared through a transient first, then timed.
 //
-//   bench_shear --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   bench_shear --benchmark_filter='BM_Shear(Steady)?<' --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// (without a filter every row runs, with the transients of 64 × 64 and 128 × 128: most of an hour,
+// unless GOUGE_BENCH_STATE holds their states)
 //
 // Counters: steps_per_s, contacts_per_particle, and the share of each phase of the step.
 // BM_ShearSteady: the 16 × 16 step after a transient five times longer, which the contact network
 // has left (the figure to quote for steady shear: Verlet is the default integrator; BM_Shear's
 // rows compare builds).
 // BM_OverlapContacts: overlap() alone on the sheared 16 × 16 sample's contacts (the step's own pairs).
+// BM_ShearSize: the steady step of 16 × 16 to 128 × 128 with the phase clocks on: time per
+// particle-step, contacts per particle, Verlet-list builds per 1000 steps and the phase shares
+// (docs/performance.md, "Dynamics: cost and size").
+//
+// The steady transient is 100,000 steps at every size (strain 0.625); at 128 × 128 that is minutes.
+// With GOUGE_BENCH_STATE=DIR set, each state after its transient is kept in DIR as a checkpoint
+// (exact: the restored simulation continues bit for bit) and read back by later runs:
+//   GOUGE_BENCH_STATE=/tmp/bench-state bench_shear --benchmark_filter=BM_ShearSize
 #include <gouge/boundary/shear_cell.hpp>
 #include <gouge/geometry/box.hpp>
 #include <gouge/geometry/overlap.hpp>
+#include <gouge/io/archive.hpp>
 #include <gouge/sample/sample.hpp>
 #include <gouge/sim/simulation.hpp>
 
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
+#include <string>
 #include <memory>
 #include <utility>
 
@@ -48,7 +63,27 @@ gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n, std::uint64_t transi
     // on which integrator moves the particles.
     p.check_time_step = false;
     slot = std::make_unique<gouge::Simulation<gouge::DefaultLaw, Integ>>(gouge::sample::generate(so), p);
+    // the state after the transient, from GOUGE_BENCH_STATE's directory when it is there
+    const char* dir = std::getenv("GOUGE_BENCH_STATE");
+    const std::string kind = "bench_shear state";
+    std::filesystem::path file;
+    if (dir != nullptr && *dir != 0) {
+      file = std::filesystem::path(dir) / ("shear_" + std::string(Integ::name) + "_" + std::to_string(n) + "_" +
+                                           std::to_string(transient) + ".bin");
+      if (std::filesystem::exists(file)) {
+        gouge::io::BinaryReader r(file, kind, 1);
+        slot->serialize(r);
+        r.finish();
+        return *slot;
+      }
+    }
     slot->run(transient);
+    if (!file.empty()) {
+      std::filesystem::create_directories(file.parent_path());
+      gouge::io::BinaryWriter w(kind, 1);
+      slot->serialize(w);
+      w.commit(file);
+    }
   }
   return *slot;
 }
@@ -74,6 +109,19 @@ void time_steps(benchmark::State& state, Sim& sim, bool phases) {
   }
 }
 
+/// The steady step at one size with the phase clocks on, per particle (see the file's comment).
+template <class Integ>
+void BM_ShearSize(benchmark::State& state) {
+  auto& sim = sheared<Integ>(static_cast<int>(state.range(0)), steady_transient_steps);
+  const std::uint64_t builds = sim.observe_scalars().neighbor_builds;
+  time_steps(state, sim, true);
+  const double n = static_cast<double>(sim.size());
+  const double steps = static_cast<double>(state.iterations());
+  state.counters["particle_step"] = benchmark::Counter(steps * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["pairs_per_particle"] = static_cast<double>(sim.pairs().size()) / n;
+  state.counters["builds_per_1000"] = 1000.0 * static_cast<double>(sim.observe_scalars().neighbor_builds - builds) / steps;
+}
+
 template <class Integ>
 void BM_Shear(benchmark::State& state) {
   time_steps(state, sheared<Integ>(static_cast<int>(state.range(0))), state.range(1) != 0);
@@ -89,9 +137,10 @@ void BM_ShearSteady(benchmark::State& state) {
 [[gnu::noinline]] void shear_step_once(gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>& sim) { sim.step(); }
 
 /// The Gear5 step of BM_Shear for instruction counts (docs/performance.md, "Dynamics"):
-///   valgrind --tool=callgrind --toggle-collect='*shear_step_once*' bench_shear --benchmark_filter=BM_ShearStep
+///   valgrind --tool=callgrind --toggle-collect='*shear_step_once*' bench_shear --benchmark_filter='BM_ShearStep/16/0$'
+/// BM_ShearStep/N/1: the steady step (after BM_ShearSteady's transient; GOUGE_BENCH_STATE applies).
 void BM_ShearStep(benchmark::State& state) {
-  auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)));
+  auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)), state.range(1) != 0 ? steady_transient_steps : transient_steps);
   for (auto _ : state) shear_step_once(sim);
 }
 
@@ -99,8 +148,8 @@ void BM_ShearStep(benchmark::State& state) {
 /// given, j's periodic image next to i): the kernel on the simulation's own pairs, which differ from
 /// bench_overlap's (neighbouring cells share a face of about their own length, so the overlap
 /// reaches both corners of it and needs more clips).
-void BM_OverlapContacts(benchmark::State& state) {
-  const auto& sim = sheared<gouge::Gear5>(static_cast<int>(state.range(0)));
+void overlap_contacts(benchmark::State& state, const gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>& sim,
+                      int copies = 1) {
   struct Contact {
     gouge::geometry::Polygon a, b;
     gouge::geometry::Box box_a, box_b;
@@ -120,6 +169,9 @@ void BM_OverlapContacts(benchmark::State& state) {
     state.SkipWithError("no contacts");
     return;
   }
+  const std::size_t distinct = contacts.size();
+  for (int c = 1; c < copies; ++c)
+    for (std::size_t k = 0; k < distinct; ++k) contacts.push_back(contacts[k]);
   std::size_t k = 0;
   for (auto _ : state) {
     const Contact& c = contacts[k];
@@ -129,6 +181,19 @@ void BM_OverlapContacts(benchmark::State& state) {
   state.counters["contacts"] = static_cast<double>(contacts.size());
 }
 
+void BM_OverlapContacts(benchmark::State& state) {
+  overlap_contacts(state, sheared<gouge::Gear5>(static_cast<int>(state.range(0))));
+}
+
+/// The same on the steady sample of each size (GOUGE_BENCH_STATE applies), the cycle of its
+/// contacts repeated range(1) times: 16/4 has as many contacts (and bytes) as 32/1 but a quarter
+/// of the distinct ones, which tells the branch predictor's part (it learns a short cycle) from
+/// the caches'.
+void BM_OverlapContactsSteady(benchmark::State& state) {
+  overlap_contacts(state, sheared<gouge::Gear5>(static_cast<int>(state.range(0)), steady_transient_steps),
+                   static_cast<int>(state.range(1)));
+}
+
 }  // namespace
 
 // Args: {lattice size, phase timing}
@@ -136,5 +201,8 @@ BENCHMARK(BM_Shear<gouge::Gear5>)->Args({16, 0})->Args({32, 0})->Args({16, 1})->
 BENCHMARK(BM_Shear<gouge::VelocityVerlet>)->Args({16, 0})->Args({32, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearSteady<gouge::Gear5>)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearSteady<gouge::VelocityVerlet>)->Arg(16)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ShearStep)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShearSize<gouge::Gear5>)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond);
+// Args: {lattice size, steady}
+BENCHMARK(BM_ShearStep)->Args({16, 0})->Args({16, 1})->Args({32, 1})->Args({64, 1})->Args({128, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverlapContacts)->Arg(16);
+BENCHMARK(BM_OverlapContactsSteady)->Args({16, 1})->Args({16, 4})->Args({16, 16})->Args({32, 1})->Args({64, 1})->Args({128, 1});
