@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """End-to-end check of gouge-campaign on its miniature campaign (--print-example).
 
-    check_campaign.py GOUGE_CAMPAIGN WORKDIR [MPIRUN]
+    check_campaign.py GOUGE_CAMPAIGN WORKDIR [MPIRUN] [--report SCRIPTS_REPORT BUILD_DIR] [--strain G]
 
 - the local pool on two processes makes the four runs and the merged tables;
 - a second call has nothing to do and leaves the tables as they were;
@@ -9,7 +9,10 @@
   byte-identical tables;
 - raising the strain extends the finished runs, keeping the events they had;
 - under `mpirun -np 2` (when MPIRUN is given) the catalogue is byte-identical to the pool's;
-- bad campaign files are refused with the file, line and key, and nothing is written.
+- bad campaign files are refused with the file, line and key, and nothing is written;
+- with --report, scripts/report makes every figure and the report from the pool's campaign.
+--strain G runs the example to G instead of 0.5 (the sanitizer build, 40 times slower, uses 0.1;
+then a run may have no event, and only the total is checked).
 Exits non-zero on the first failed check.
 """
 import csv
@@ -21,8 +24,19 @@ import sys
 import time
 from pathlib import Path
 
-exe, work = sys.argv[1], Path(sys.argv[2])
-mpirun = sys.argv[3] if len(sys.argv) > 3 else ""
+args = sys.argv[1:]
+report = build = ""
+strain = 0.5
+if "--strain" in args:
+    i = args.index("--strain")
+    strain = float(args[i + 1])
+    del args[i : i + 2]
+if "--report" in args:
+    i = args.index("--report")
+    report, build = args[i + 1], args[i + 2]
+    del args[i : i + 3]
+exe, work = args[0], Path(args[1])
+mpirun = args[2] if len(args) > 2 else ""
 shutil.rmtree(work, ignore_errors=True)
 work.mkdir(parents=True)
 
@@ -48,6 +62,8 @@ def rows(path):
 
 
 example = run("--print-example").stdout
+check("strain = 0.5 " in example, "the example's strain is 0.5")
+example = example.replace("strain = 0.5 ", f"strain = {strain} ")
 mini = work / "mini.toml"
 mini.write_text(example)
 
@@ -59,7 +75,7 @@ runs = rows(a / "runs.csv")
 check(len(runs) == 4 and all(r["status"] == "done" for r in runs), "runs.csv lists four finished runs")
 events = sum(int(r["n_events"]) for r in runs)
 catalogue = rows(a / "catalogue.csv")
-check(all(int(r["n_events"]) > 0 for r in runs) and len(catalogue) == events, f"the catalogue holds every run's events ({events})")
+check((strain < 0.5 or all(int(r["n_events"]) > 0 for r in runs)) and len(catalogue) == events, f"the catalogue holds every run's events ({events})")
 for r in runs:
     own = rows(a / "runs" / r["run"] / "events.csv")
     mine = [c for c in catalogue if c["run"] == r["run"]]
@@ -97,10 +113,10 @@ check(all((b / n).read_bytes() == v for n, v in tables.items()), "the continued 
 c = work / "c"
 shutil.copytree(a, c)
 longer = work / "longer.toml"
-longer.write_text(example.replace("strain = 0.5 ", "strain = 0.6 "))
+longer.write_text(example.replace(f"strain = {strain} ", f"strain = {1.2 * strain} "))
 run(longer, "--out", c, "--progress-every", 0)
 runs_c = rows(c / "runs.csv")
-check(all(r["status"] == "done" and abs(float(r["strain"]) - 0.6) < 1e-9 for r in runs_c), "the runs are extended to 0.6")
+check(all(r["status"] == "done" and abs(float(r["strain"]) - 1.2 * strain) < 1e-9 for r in runs_c), "the runs are extended by a fifth")
 old = [l for l in (a / "catalogue.csv").read_text().splitlines()]
 new = (c / "catalogue.csv").read_text().splitlines()
 for r in runs:
@@ -121,10 +137,10 @@ if mpirun:
 
 # bad input: message with file, line and key; nothing written
 bad = work / "bad.toml"
-bad.write_text(example.replace("strain = 0.5 ", "strain = 0.5\nspeed = 3 "))
+bad.write_text(example.replace(f"strain = {strain} ", f"strain = {strain}\nspeed = 3 "))
 e = work / "e"
 r = run(bad, "--out", e, expect=2)
-line = example[: example.index("strain = 0.5 ")].count("\n") + 2
+line = example[: example.index(f"strain = {strain} ")].count("\n") + 2
 check(f"{bad}:{line}: campaign.speed: unknown key" in r.stderr, f"an unknown key is named with its line ({r.stderr.strip()})")
 bad.write_text(example.replace('values = [1, 2]', 'values = [1, -2]'))
 r = run(bad, "--out", e, expect=2)
@@ -132,4 +148,17 @@ check("sample.seed" in r.stderr, f"a value the schema refuses is named ({r.stder
 check(not e.exists(), "nothing is written for a bad campaign")
 r = run(mini, "--out", a, "--only", "nine", expect=2)
 check("--only nine: no run of that id" in r.stderr, "--only names a run that does not exist")
+# the figures and the report from the campaign
+if report:
+    docs = work / "docs"
+    r = subprocess.run(["/usr/bin/python3", report, "--results", a, "--out", docs, "--build-dir", build, "--bootstrap", "50"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        print(r.stdout, r.stderr, file=sys.stderr)
+    check(r.returncode == 0, "scripts/report makes the report from the miniature campaign")
+    md = (docs / "reproduction.md").read_text()
+    for section in ("Fig. 2", "Fig. 4", "Fig. 5", "Fig. 6a", "Fig. 6b", "Fig. 7a", "Fig. 8", "Fig. 9", "Fig. 10", "Fig. 11", "Fig. 12"):
+        check(f"## {section}" in md, f"the report has a section {section}")
+    pngs = [l.split("](")[1].rstrip(")") for l in md.splitlines() if l.startswith("![")]
+    check(len(pngs) >= 10 and all((docs / p).stat().st_size > 0 for p in pngs), f"every figure of the report exists ({len(pngs)})")
 print("all checks passed")
