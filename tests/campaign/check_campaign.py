@@ -127,6 +127,11 @@ for r in runs:
 # MPI ranks
 if mpirun:
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    # OpenMPI's components leak at MPI_Finalize (frames in libmpi and in components it has
+    # unloaded, which no LeakSanitizer suppression can name): no leak check under mpirun; the same
+    # code's leaks are checked in the pool runs above
+    if "ASAN_OPTIONS" in env:
+        env["ASAN_OPTIONS"] = env["ASAN_OPTIONS"].replace("detect_leaks=1", "detect_leaks=0")
     d = work / "d"
     r = subprocess.run([mpirun, "--oversubscribe", "-np", "2", exe, mini, "--out", d], capture_output=True, text=True, env=env)
     if r.returncode != 0:
