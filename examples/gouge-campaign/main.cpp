@@ -62,30 +62,53 @@ int report_failures(const std::vector<campaign::Failure>& failures) {
 }
 
 /// The runs of one MPI rank: the not-done runs are shared by a longest-work-first partition,
-/// which every rank computes from the same state on disk before any of them starts.
+/// which every rank computes from the same state on disk before any of them starts. A problem on
+/// one rank never leaves the others waiting: every step ends in a collective that all ranks reach.
 int run_mpi(int& argc, char**& argv, const fs::path& dir, const campaign::Campaign& c) {
   const campaign::MpiWorld world(argc, argv);
+  const auto problem = [&](const std::exception& e) {
+    std::fprintf(stderr, "gouge-campaign: rank %d: %s\n", world.rank(), e.what());
+    return int{experiment::exit_io};
+  };
   std::optional<experiment::RunLock> lock;
-  if (world.rank() == 0) {
-    lock.emplace(dir);
-    io::write_file_atomic(dir / "campaign.toml", c.text);
+  std::vector<std::size_t> todo, share;
+  int status = 0;
+  try {
+    if (world.rank() == 0) {
+      lock.emplace(dir);
+      io::write_file_atomic(dir / "campaign.toml", c.text);
+    }
+    todo = campaign::runs_to_do(dir, c);
+    std::vector<double> work;
+    for (std::size_t i : todo) work.push_back(campaign::inspect(dir, c.runs[i]).remaining_work(c.runs[i]));
+    share = campaign::partition(work, static_cast<std::size_t>(world.size()))[static_cast<std::size_t>(world.rank())];
+  } catch (const std::exception& e) {
+    status = problem(e);
   }
-  const std::vector<std::size_t> todo = campaign::runs_to_do(dir, c);
-  std::vector<double> work;
-  for (std::size_t i : todo) work.push_back(campaign::inspect(dir, c.runs[i]).remaining_work(c.runs[i]));
-  const auto share = campaign::partition(work, static_cast<std::size_t>(world.size()))[static_cast<std::size_t>(world.rank())];
-  (void)world.max(0);  // every rank has read the state on disk before any run starts
+  // every rank has read the state on disk before any run starts; all stop if one could not
+  if (world.max(status) != 0) return experiment::exit_io;
   int worst = 0;
   for (std::size_t k : share) {
     const campaign::Run& r = c.runs[todo[k]];
     std::printf("gouge-campaign: rank %d of %d: %s\n", world.rank(), world.size(), r.id.c_str());
     std::fflush(stdout);
-    const int code = campaign::execute(dir, r);
+    int code = 0;
+    try {
+      code = campaign::execute(dir, r);
+    } catch (const std::exception& e) {
+      code = problem(e);
+    }
     if (code != 0) std::fprintf(stderr, "gouge-campaign: rank %d: %s failed with status %d\n", world.rank(), r.id.c_str(), code);
     worst = std::max(worst, code);
   }
   worst = world.max(worst);
-  if (world.rank() == 0) write_tables(dir, c);
+  if (world.rank() == 0) {
+    try {
+      write_tables(dir, c);
+    } catch (const std::exception& e) {
+      worst = std::max(worst, problem(e));
+    }
+  }
   return worst == 0 ? int{experiment::exit_ok} : int{exit_failed_run};
 }
 
