@@ -477,7 +477,8 @@ std::vector<std::string> merge(const fs::path& dir, const Campaign& c) {
     // intervals.csv, from the time series and the event starts
     if (!fs::exists(paths.timeseries, ec)) continue;
     try {
-      const stats::Table ts = stats::read_table(paths.timeseries);
+      // a run stopped in the middle of a row left a partial last line
+      const stats::Table ts = stats::read_table(paths.timeseries, {.complete_lines_only = true});
       const auto& time = ts.column("time");
       const auto& strain = ts.column("strain");
       const stats::IntervalSeries k = stats::interval_series({time, strain, ts.column("shear_stress"), ts.column("normal_force"), starts},

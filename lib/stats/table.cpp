@@ -74,6 +74,7 @@ Table read_table(const std::filesystem::path& path, const TableOptions& options)
   std::vector<std::string> cells;
   while (std::getline(in, line)) {
     ++number;
+    if (options.complete_lines_only && in.eof()) break;  // getline reached the end before a newline
     const std::string_view body = trim(line);
     if (body.empty() || body.front() == '#') continue;
     cells = split_csv(body);

@@ -109,3 +109,13 @@ TEST_CASE("random: reproducible variates with the right moments") {
   REQUIRE(std::abs(sn2 / n - 1.0) < 5 * std::sqrt(2.0 / n));
   for (const auto k : counts) REQUIRE(std::abs(static_cast<double>(k) / n - 1.0 / 3) < 5 * std::sqrt(2.0 / 9 / n));
 }
+
+TEST_CASE("read_table: complete_lines_only leaves out a last row cut short") {
+  const auto path = write_temp("cut.csv", "a,b\n1,2\n3,4\n5");
+  REQUIRE_THAT(error_of([&] { (void)gouge::stats::read_table(path); }), Catch::Contains("cut.csv:4: expected 2 comma-separated values"));
+  const auto t = gouge::stats::read_table(path, {.complete_lines_only = true});
+  CHECK(t.rows() == 2);
+  CHECK(t.column("b") == std::vector<double>{2, 4});
+  // a file that ends with its newline loses nothing
+  CHECK(gouge::stats::read_table(write_temp("whole.csv", "a,b\n1,2\n3,4\n"), {.complete_lines_only = true}).rows() == 2);
+}

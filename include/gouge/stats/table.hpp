@@ -49,6 +49,9 @@ struct TableOptions {
   /// A file with a header line and no data rows (an events.csv of a run without events) gives a
   /// table with its column names and no rows instead of an error.
   bool allow_empty = false;
+  /// A last line without its newline (a file still being written, or whose writer was stopped
+  /// in the middle of a row) is left out instead of being read as a row.
+  bool complete_lines_only = false;
 };
 
 /// read_table() with options.
