@@ -211,7 +211,6 @@ Campaign parse_campaign(std::string_view text, std::string_view source, const fs
   }
   Campaign c;
   c.text = std::string(text);
-  c.source = std::string(source);
   for (const auto& [k, v] : doc)
     if (k != "campaign" && k != "set" && k != "grid")
       fail(source, &v, k.str(), "unknown table (a campaign has [campaign], [set] and [[grid]])");

@@ -50,7 +50,6 @@ struct Run {
 /// A parsed campaign file.
 struct Campaign {
   std::string text;                          ///< the file as read (copied to DIR/campaign.toml)
-  std::string source;                        ///< its name, for messages
   std::vector<std::string> keys;             ///< every key an axis varies, in order of first appearance
   std::vector<Run> runs;                     ///< grid points in file order, duplicates removed
   double dgamma = 0.0016;                    ///< strain per interval of DIR/intervals.csv
