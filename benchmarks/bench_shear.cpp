@@ -14,6 +14,7 @@
 // BM_ShearSize: the steady step of 16 × 16 to 128 × 128 with the phase clocks on: time per
 // particle-step, contacts per particle, Verlet-list builds per 1000 steps and the phase shares
 // (docs/performance.md, "Dynamics: cost and size").
+// BM_ShearThreads: the same steps on 1 and 2 threads, in wall-clock time (Simulation::set_threads).
 //
 // The steady transient is 100,000 steps at every size (strain 0.625); at 128 × 128 that is minutes.
 // With GOUGE_BENCH_STATE=DIR set, each state after its transient is kept in DIR as a checkpoint
@@ -122,6 +123,19 @@ void BM_ShearSize(benchmark::State& state) {
   state.counters["builds_per_1000"] = 1000.0 * static_cast<double>(sim.observe_scalars().neighbor_builds - builds) / steps;
 }
 
+/// BM_ShearThreads/N/T: the steady step of BM_ShearSize on T threads (Simulation::set_threads),
+/// in wall-clock time; the phase split is of the whole step (each phase's wall time).
+template <class Integ>
+void BM_ShearThreads(benchmark::State& state) {
+  auto& sim = sheared<Integ>(static_cast<int>(state.range(0)), steady_transient_steps);
+  sim.set_threads(static_cast<unsigned>(state.range(1)));
+  time_steps(state, sim, true);
+  sim.set_threads(1);
+  const double n = static_cast<double>(sim.size());
+  state.counters["particle_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 template <class Integ>
 void BM_Shear(benchmark::State& state) {
   time_steps(state, sheared<Integ>(static_cast<int>(state.range(0))), state.range(1) != 0);
@@ -202,6 +216,11 @@ BENCHMARK(BM_Shear<gouge::VelocityVerlet>)->Args({16, 0})->Args({32, 0})->Unit(b
 BENCHMARK(BM_ShearSteady<gouge::Gear5>)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearSteady<gouge::VelocityVerlet>)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ShearSize<gouge::Gear5>)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ShearThreads<gouge::Gear5>)
+    ->ArgsProduct({{16, 32, 64, 128}, {1, 2}})
+    ->ArgNames({"n", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
 // Args: {lattice size, steady}
 BENCHMARK(BM_ShearStep)->Args({16, 0})->Args({16, 1})->Args({32, 1})->Args({64, 1})->Args({128, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverlapContacts)->Arg(16);

@@ -39,6 +39,7 @@ CommandLine parse_command_line(int argc, const char* const* argv, const Program&
   std::optional<std::int64_t> steps;
   std::optional<double> strain;
   bool force = false;
+  unsigned threads = 1;
   app.add_option("config", config_path, "TOML experiment file (default: the embedded default experiment)");
   app.add_option("--set", sets, "override one key, e.g. --set material.friction=0 (repeatable)")->take_all();
   auto* o_steps = app.add_option("--steps", steps, "total number of steps (overrides run.steps/run.strain)");
@@ -47,6 +48,10 @@ CommandLine parse_command_line(int argc, const char* const* argv, const Program&
   auto* o_out = app.add_option("--out", out, "output directory (created if needed)");
   auto* o_resume = app.add_option("--resume", resume, "continue the run in this directory from its checkpoint");
   auto* o_force = app.add_flag("--force", force, "overwrite a run already in the --out directory");
+  app.add_option("--threads", threads,
+                 "threads of the contact loop (default 1; the results are the same for any number; pays from "
+                 "32x32 particles on)")
+      ->check(CLI::Range(1U, 1024U));
   o_out->excludes(o_resume);
   o_force->excludes(o_resume);
   try {
@@ -60,6 +65,7 @@ CommandLine parse_command_line(int argc, const char* const* argv, const Program&
     return failed(program, exit_usage, "--resume takes its configuration from DIR/config.toml: no CONFIG and no --set");
 
   Request req;
+  req.threads = threads;
   try {
     if (!resume.empty()) {
       req.dir = resume;

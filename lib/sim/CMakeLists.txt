@@ -1,1 +1,1 @@
-target_sources(gouge_core PRIVATE simulation.cpp)
+target_sources(gouge_core PRIVATE simulation.cpp thread_pool.cpp)

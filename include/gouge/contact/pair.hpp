@@ -47,7 +47,7 @@ struct BodyMotion {
 };
 
 /// The law's input for contact g between bodies i and j (m_eff as in ContactInput).
-[[nodiscard]] inline ContactInput contact_input(const ContactGeometry& g, const BodyMotion& i, const BodyMotion& j,
+[[nodiscard, gnu::always_inline]] inline ContactInput contact_input(const ContactGeometry& g, const BodyMotion& i, const BodyMotion& j,
                                                 double m_eff, double dt) noexcept {
   const Vec2 vc = (i.v + spin_velocity(i.omega, g.point - i.x)) - (j.v + spin_velocity(j.omega, g.point - j.x));
   ContactInput in;
@@ -72,7 +72,7 @@ struct PairLoads {
 
 /// Loads on i and j from a law result at contact point g.point; Newton's third law holds exactly.
 template <class History>
-[[nodiscard]] PairLoads pair_loads(const ContactResult<History>& r, const ContactGeometry& g, const Vec2& xi,
+[[nodiscard, gnu::always_inline]] inline PairLoads pair_loads(const ContactResult<History>& r, const ContactGeometry& g, const Vec2& xi,
                                    const Vec2& xj) noexcept {
   PairLoads l;
   l.force_i = r.fn * g.normal + r.ft * perp(g.normal);

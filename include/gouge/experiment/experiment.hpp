@@ -55,6 +55,9 @@ struct Request {
   ExperimentConfig config;                   ///< validated, fully resolved configuration
   std::filesystem::path dir;                 ///< output directory
   ExistingRun mode = ExistingRun::refuse;    ///< fresh run, --force or --resume
+  /// Threads of the contact loop (Simulation::set_threads; --threads): the results do not depend
+  /// on it, so it is not part of the configuration.
+  unsigned threads = 1;
 };
 
 /// The one mapping from a configuration to the simulation's parameters.
@@ -146,7 +149,9 @@ class Driver {
   /// throws std::invalid_argument here, before anything is written.
   Driver(const Request& r, const Spec& spec, const sample::Sample& s, const std::string& program)
       : req_(r), spec_(spec), cfg_(r.config), paths_(r.dir), program_(program),
-        sim_(s, simulation_parameters(r.config), make_law(spec, r.config, s)), total_(total_steps(r.config)) {}
+        sim_(s, simulation_parameters(r.config), make_law(spec, r.config, s)), total_(total_steps(r.config)) {
+    sim_.set_threads(r.threads);
+  }
 
   /// Creates or reopens the output; returns the exit code of the run.
   int run() {

@@ -34,6 +34,7 @@
 #include <gouge/sample/sample.hpp>
 #include <gouge/sim/error.hpp>
 #include <gouge/sim/observables.hpp>
+#include <gouge/sim/thread_pool.hpp>
 #include <gouge/sim/parameters.hpp>
 
 #include <fmt/format.h>
@@ -44,6 +45,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -145,6 +147,22 @@ class Simulation {
   [[nodiscard]] const PhaseTimes& phase_times() const noexcept { return times_; }
   /// Forgets the accumulated phase times.
   void reset_phase_times() noexcept { times_ = {}; }
+
+  /// Computes the contacts and the world vertices on n threads (1 by default: the serial loop).
+  /// The pairs are split into fixed blocks and their forces summed in list order, so that the
+  /// trajectory is bit for bit the same for every n (thread_pool.hpp). Pays from about 32 × 32
+  /// particles on (docs/performance.md). The law's evaluate() is then called concurrently (it
+  /// is const and pure).
+  /// Throws std::invalid_argument for n = 0.
+  void set_threads(unsigned n) {
+    if (n == 0) throw std::invalid_argument("threads must be at least 1");
+    threads_ = n;
+    pool_.reset();
+    if (n > 1) pool_.emplace(n);
+    images_.resize(n);
+  }
+  /// The number of threads set by set_threads().
+  [[nodiscard]] unsigned threads() const noexcept { return threads_; }
 
   /// Runs `steps` steps and calls observer(*this) after every `every`-th step (every = 0: never).
   template <class Observer>
@@ -631,8 +649,27 @@ class Simulation {
 
   // world_[k] has body_[k]'s vertex count (set-up copies body_), so only the vertices are written.
   void update_world() noexcept {
+    // how far any vertex of each particle can have moved since the last call: unknown (infinite)
+    // on the first call and after a restore
+    const bool known = last_q_.size() == 3 * n_;
+    if (!known) motion_.assign(n_, std::numeric_limits<double>::infinity());
+    if (threads_ <= 1) {
+      place(0, n_, known);
+    } else {
+      pool_->run([&](unsigned b) {
+        const auto [first, last] = ThreadPool::block_range(n_, b, pool_->size());
+        place(first, last, known);
+      });
+    }
     const double* q = integ_.positions().data();
-    for (std::size_t k = 0; k < n_; ++k) {
+    last_q_.assign(q, q + 3 * n_);
+  }
+
+  /// The world vertices and boxes of particles first … last − 1, and (when last_q_ is known)
+  /// their vertex motion since the last call.
+  void place(std::size_t first, std::size_t last, bool known) noexcept {
+    const double* q = integ_.positions().data();
+    for (std::size_t k = first; k < last; ++k) {
       const double th = q[2 * n_ + k];
       const double c = std::cos(th), s = std::sin(th);
       const Vec2 centre(q[k], q[n_ + k]), cs(c, s), sc(s, -c);
@@ -652,17 +689,184 @@ class Simulation {
       }
       box_[k] = {lo, hi};
     }
-    // how far any vertex of each particle can have moved since the last call: |Δx| + |Δy| + r|Δθ|
-    // (a chord is shorter than its arc); unknown (infinite) on the first call and after a restore
-    const std::size_t dofs = 3 * n_;
-    if (last_q_.size() == dofs) {
-      for (std::size_t k = 0; k < n_; ++k)
-        motion_[k] = std::abs(q[k] - last_q_[k]) + std::abs(q[n_ + k] - last_q_[n_ + k]) +
-                     radius_[k] * std::abs(q[2 * n_ + k] - last_q_[2 * n_ + k]);
-    } else {
-      motion_.assign(n_, std::numeric_limits<double>::infinity());
+    if (!known) return;
+    // |Δx| + |Δy| + r|Δθ| (a chord is shorter than its arc)
+    for (std::size_t k = first; k < last; ++k)
+      motion_[k] = std::abs(q[k] - last_q_[k]) + std::abs(q[n_ + k] - last_q_[n_ + k]) +
+                   radius_[k] * std::abs(q[2 * n_ + k] - last_q_[2 * n_ + k]);
+  }
+
+  /// What evaluate_pair() found for one listed pair: the loads to add (when in contact) and the
+  /// pair's share of the step's counters.
+  struct PairOutcome {
+    enum class Kind : std::uint8_t { apart, contact, i_in_j, j_in_i };
+    PairLoads loads;
+    double energy = 0;
+    std::uint32_t i = 0, j = 0;
+    Kind kind = Kind::apart;
+    bool wall_i = false, wall_j = false, sliding = false, multiple = false, vanishing = false;
+  };
+
+  /// The arrays of the contact loop, read once a step (the loop's byte-sized stores could alias
+  /// the vectors' own pointers, which the compiler would then reload at every pair).
+  struct PairCache;
+  struct StepArrays {
+    const NeighborPair* pairs;
+    Record* records;
+    PairCache* cache;
+    const double* positions;
+    const geometry::Box* box;
+    const double* motion;
+    const double* radius;
+    double width, dt;
+  };
+  [[nodiscard]] StepArrays step_arrays() noexcept {
+    return {list_.pairs().data(), records_.data(), pair_cache_.data(), integ_.positions().data(), box_.data(), motion_.data(), radius_.data(), width_, params_.dt};
+  }
+
+  /// Tests listed pair p and, when the two overlap, evaluates the law and calls
+  /// found(const PairOutcome&) (with a contact or a containment; nothing for a pair apart).
+  /// Updates the pair's own record and cache and nothing shared (image is the caller's scratch
+  /// polygon), so that pairs can be evaluated concurrently.
+  template <class Found>
+  [[gnu::always_inline]] void evaluate_pair(const StepArrays& a, std::size_t p, geometry::Polygon& image,
+                                            Found&& found) {
+    const std::uint32_t i = a.pairs[p].i, j = a.pairs[p].j;
+    const double* const xs = a.positions;
+    const double* const ys = xs + n_;
+    Record& rec = a.records[p];
+    PairCache& cache = a.cache[p];
+    const geometry::Box& bi = a.box[i];
+    const geometry::Box& bj = a.box[j];
+    // boxes apart in y (no image needed), then in x with j's image next to i
+    if (bj.lo.y() > bi.hi.y() || bi.lo.y() > bj.hi.y()) {
+      if (rec.active != 0) rec = Record{};
+      cache.distance = 0;
+      return;
     }
-    last_q_.assign(q, q + dofs);
+    const double shift = image_shift(xs[j] - xs[i], a.width);  // j's image next to i is at x_j − shift
+    if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift) {
+      if (rec.active != 0) rec = Record{};
+      cache.distance = 0;
+      return;
+    }
+    const Vec2 pos_i(xs[i], ys[i]), pos_j(xs[j] - shift, ys[j]);
+    // a pair that was apart last step is usually still separated along a cheap axis
+    if (rec.active == 0) {
+      // Still separated along rec's axis if it was by more than both particles' vertices have
+      // moved since; the margins (relative to the coordinates' size) exceed the round-off of
+      // the projections by a factor of 1000, so that apart() would return true unchanged.
+      const double scale = std::abs(pos_i.x()) + std::abs(pos_i.y()) + std::abs(pos_j.x()) +
+                           std::abs(pos_j.y()) + std::abs(shift) + a.radius[i] + a.radius[j];
+      const double left = cache.distance - (a.motion[i] + a.motion[j]) - 1e-14 * scale;
+      if (cache.shift == shift && left > 1e-12 * scale) {
+        cache.distance = left;
+        return;
+      }
+      double gap = 0;
+      if (apart(rec, pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift, gap)) {
+        cache.distance = gap / std::sqrt(rec.sx * rec.sx + rec.sy * rec.sy);
+        cache.shift = shift;
+        return;
+      }
+      cache.distance = 0;
+    }
+    std::span<const Vec2> wj = world_[j].vertices();
+    geometry::Box box_j = bj;
+    if (shift != 0.0) {
+      image.clear();
+      for (const Vec2& v : wj) image.push_back({v.x() - shift, v.y()});
+      wj = image.vertices();
+      box_j.lo.x() -= shift;  // the image's box: subtraction is monotonic
+      box_j.hi.x() -= shift;
+    }
+    const geometry::Overlap o = geometry::overlap(world_[i].vertices(), bi, wj, box_j);
+    if (o.empty()) {
+      if (rec.active != 0) rec = Record{};
+      return;
+    }
+    PairOutcome out;
+    out.i = i;
+    out.j = j;
+    if (o.has(geometry::OverlapFlag::a_in_b) || o.has(geometry::OverlapFlag::b_in_a)) {
+      out.kind = o.has(geometry::OverlapFlag::a_in_b) ? PairOutcome::Kind::i_in_j : PairOutcome::Kind::j_in_i;
+      found(std::as_const(out));
+      return;
+    }
+    out.multiple = o.has(geometry::OverlapFlag::multiple_crossings);
+    Vec2 fallback_normal(rec.nx, rec.ny);
+    double fallback_length = rec.length;
+    if (rec.active == 0) {
+      const Vec2 d = pos_j - pos_i;
+      fallback_normal = d.norm() > 0 ? Vec2(d / d.norm()) : Vec2(1.0, 0.0);
+      fallback_length = 0.0;
+    }
+    const ContactGeometry g = contact_geometry(o, fallback_normal, fallback_length);
+    out.vanishing = g.fallback;
+    const BodyMotion mi{pos_i, {integ_.velocity(i), integ_.velocity(n_ + i)}, integ_.velocity(2 * n_ + i)};
+    const BodyMotion mj{pos_j, {integ_.velocity(j), integ_.velocity(n_ + j)}, integ_.velocity(2 * n_ + j)};
+    out.wall_i = kind_[i] != sample::Kind::bulk;
+    out.wall_j = kind_[j] != sample::Kind::bulk;
+    ContactInput in = contact_input(g, mi, mj, cache.m_eff, a.dt);
+    in.kind_i = out.wall_i ? BodyKind::wall : BodyKind::bulk;
+    in.kind_j = out.wall_j ? BodyKind::wall : BodyKind::bulk;
+    const ContactResult<History> r = law_.evaluate(in, rec.history);
+    out.loads = pair_loads(r, g, pos_i, pos_j);
+    out.energy = r.energy;
+    out.sliding = r.sliding;
+    out.kind = PairOutcome::Kind::contact;
+    rec.history = r.history;
+    rec.fn = r.fn;
+    rec.ft = r.ft;
+    rec.xi = r.xi;
+    rec.delta = in.delta;
+    rec.length = g.length;
+    rec.energy = r.energy;
+    rec.px = g.point.x();
+    rec.py = g.point.y();
+    rec.nx = g.normal.x();
+    rec.ny = g.normal.y();
+    rec.active = 1;
+    rec.sliding = r.sliding ? 1 : 0;
+    found(std::as_const(out));
+  }
+
+  /// evaluate_pair() for the listed pairs first … last − 1, in order; found(p, outcome).
+  template <class Found>
+  void evaluate_pairs(std::size_t first, std::size_t last, geometry::Polygon& image, Found&& found) {
+    const StepArrays arrays = step_arrays();
+    for (std::size_t p = first; p < last; ++p)
+      evaluate_pair(arrays, p, image, [&](const PairOutcome& o) __attribute__((always_inline)) { found(p, o); });
+  }
+
+  /// Adds a pair's outcome to the step's sums. The pairs are added in list order whatever the
+  /// number of threads, so that every sum is rounded the same way.
+  [[gnu::always_inline]] void accumulate(const PairOutcome& out) {
+    if (out.kind == PairOutcome::Kind::apart) return;  // (only from the threads' table)
+    const std::uint32_t i = out.i, j = out.j;
+    if (out.kind != PairOutcome::Kind::contact) {
+      const bool i_inside = out.kind == PairOutcome::Kind::i_in_j;
+      throw SimulationError(SimulationError::Kind::containment, step_ + 1, {i, j},
+                            "step " + std::to_string(step_ + 1) + ": particle " + std::to_string(i_inside ? i : j) +
+                                " lies inside particle " + std::to_string(i_inside ? j : i) +
+                                " (time step too large or stiffness too low)");
+    }
+    const PairLoads& l = out.loads;
+    force_[i] += l.force_i.x();
+    force_[n_ + i] += l.force_i.y();
+    force_[2 * n_ + i] += l.torque_i;
+    force_[j] -= l.force_i.x();
+    force_[n_ + j] -= l.force_i.y();
+    force_[2 * n_ + j] += l.torque_j;
+    // loads on the wall layers (forces of the other particles on each wall particle)
+    if (out.wall_i) add_wall_load(i, l.force_i);
+    if (out.wall_j) add_wall_load(j, -l.force_i);
+    if (!out.wall_i && !out.wall_j) ++n_bulk_bulk_;
+    multiple_crossings_ += out.multiple ? 1U : 0U;
+    vanishing_lines_ += out.vanishing ? 1U : 0U;
+    stored_energy_ += out.energy;
+    ++n_contacts_;
+    n_sliding_ += out.sliding ? 1U : 0U;
   }
 
   void compute_forces() {
@@ -670,131 +874,44 @@ class Simulation {
     std::fill(wall_force_.begin(), wall_force_.end(), 0.0);
     stored_energy_ = 0;
     n_contacts_ = n_sliding_ = n_bulk_bulk_ = 0;
-    const auto pairs = list_.pairs();
-    const double dt = params_.dt;
-    const double* const xs = integ_.positions().data();
-    const double* const ys = xs + n_;
-    const geometry::Box* const box = box_.data();
-    const double* const motion = motion_.data();
-    PairCache* const cache = pair_cache_.data();
-    const double width = width_;
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      const std::uint32_t i = pairs[p].i, j = pairs[p].j;
-      Record& rec = records_[p];
-      const geometry::Box& bi = box[i];
-      const geometry::Box& bj = box[j];
-      // boxes apart in y (no image needed), then in x with j's image next to i
-      if (bj.lo.y() > bi.hi.y() || bi.lo.y() > bj.hi.y()) {
-        if (rec.active != 0) rec = Record{};
-        cache[p].distance = 0;
-        continue;
-      }
-      const double shift = image_shift(xs[j] - xs[i], width);  // j's image next to i is at x_j − shift
-      if (bj.lo.x() - shift > bi.hi.x() || bi.lo.x() > bj.hi.x() - shift) {
-        if (rec.active != 0) rec = Record{};
-        cache[p].distance = 0;
-        continue;
-      }
-      const Vec2 pos_i(xs[i], ys[i]), pos_j(xs[j] - shift, ys[j]);
-      // a pair that was apart last step is usually still separated along a cheap axis
-      if (rec.active == 0) {
-        // Still separated along rec's axis if it was by more than both particles' vertices have
-        // moved since; the margins (relative to the coordinates' size) exceed the round-off of
-        // the projections by a factor of 1000, so that apart() would return true unchanged.
-        PairCache& sep = cache[p];
-        const double scale = std::abs(pos_i.x()) + std::abs(pos_i.y()) + std::abs(pos_j.x()) +
-                             std::abs(pos_j.y()) + std::abs(shift) + radius_[i] + radius_[j];
-        const double left = sep.distance - (motion[i] + motion[j]) - 1e-14 * scale;
-        if (sep.shift == shift && left > 1e-12 * scale) {
-          sep.distance = left;
-          continue;
-        }
-        double gap = 0;
-        if (apart(rec, pos_j - pos_i, world_[i].vertices(), world_[j].vertices(), shift, gap)) {
-          sep.distance = gap / std::sqrt(rec.sx * rec.sx + rec.sy * rec.sy);
-          sep.shift = shift;
-          continue;
-        }
-        sep.distance = 0;
-      }
-      std::span<const Vec2> wj = world_[j].vertices();
-      geometry::Box box_j = bj;
-      if (shift != 0.0) {
-        image_.clear();
-        for (const Vec2& v : wj) image_.push_back({v.x() - shift, v.y()});
-        wj = image_.vertices();
-        box_j.lo.x() -= shift;  // the image's box: subtraction is monotonic
-        box_j.hi.x() -= shift;
-      }
-      const geometry::Overlap o = geometry::overlap(world_[i].vertices(), bi, wj, box_j);
-      if (o.empty()) {
-        if (rec.active != 0) rec = Record{};
-        continue;
-      }
-      if (o.has(geometry::OverlapFlag::a_in_b) || o.has(geometry::OverlapFlag::b_in_a)) {
-        throw SimulationError(SimulationError::Kind::containment, step_ + 1, {i, j},
-                              "step " + std::to_string(step_ + 1) + ": particle " +
-                                  std::to_string(o.has(geometry::OverlapFlag::a_in_b) ? i : j) + " lies inside particle " +
-                                  std::to_string(o.has(geometry::OverlapFlag::a_in_b) ? j : i) +
-                                  " (time step too large or stiffness too low)");
-      }
-      if (o.has(geometry::OverlapFlag::multiple_crossings)) ++multiple_crossings_;
-      Vec2 fallback_normal(rec.nx, rec.ny);
-      double fallback_length = rec.length;
-      if (rec.active == 0) {
-        const Vec2 d = pos_j - pos_i;
-        fallback_normal = d.norm() > 0 ? Vec2(d / d.norm()) : Vec2(1.0, 0.0);
-        fallback_length = 0.0;
-      }
-      const ContactGeometry g = contact_geometry(o, fallback_normal, fallback_length);
-      if (g.fallback) ++vanishing_lines_;
-      const BodyMotion mi{pos_i, {integ_.velocity(i), integ_.velocity(n_ + i)}, integ_.velocity(2 * n_ + i)};
-      const BodyMotion mj{pos_j, {integ_.velocity(j), integ_.velocity(n_ + j)}, integ_.velocity(2 * n_ + j)};
-      const bool wall_i = kind_[i] != sample::Kind::bulk, wall_j = kind_[j] != sample::Kind::bulk;
-      ContactInput in = contact_input(g, mi, mj, cache[p].m_eff, dt);
-      in.kind_i = wall_i ? BodyKind::wall : BodyKind::bulk;
-      in.kind_j = wall_j ? BodyKind::wall : BodyKind::bulk;
-      const ContactResult<History> r = law_.evaluate(in, rec.history);
-      const PairLoads l = pair_loads(r, g, pos_i, pos_j);
-      force_[i] += l.force_i.x();
-      force_[n_ + i] += l.force_i.y();
-      force_[2 * n_ + i] += l.torque_i;
-      force_[j] -= l.force_i.x();
-      force_[n_ + j] -= l.force_i.y();
-      force_[2 * n_ + j] += l.torque_j;
-      // loads on the wall layers (forces of the other particles on each wall particle)
-      if (wall_i) add_wall_load(i, l.force_i);
-      if (wall_j) add_wall_load(j, -l.force_i);
-      if (!wall_i && !wall_j) ++n_bulk_bulk_;
-      rec.history = r.history;
-      rec.fn = r.fn;
-      rec.ft = r.ft;
-      rec.xi = r.xi;
-      rec.delta = in.delta;
-      rec.length = g.length;
-      rec.energy = r.energy;
-      rec.px = g.point.x();
-      rec.py = g.point.y();
-      rec.nx = g.normal.x();
-      rec.ny = g.normal.y();
-      rec.active = 1;
-      rec.sliding = r.sliding ? 1 : 0;
-      stored_energy_ += r.energy;
-      ++n_contacts_;
-      n_sliding_ += r.sliding ? 1U : 0U;
+    const std::size_t n_pairs = list_.pairs().size();
+    if (threads_ <= 1) {
+      evaluate_pairs(0, n_pairs, image_, [this](std::size_t, const PairOutcome& o) { accumulate(o); });
+    } else {
+      // the pairs in fixed blocks on the threads, then their sums in list order on this one
+      outcomes_.resize(n_pairs);
+      pool_->run([&](unsigned b) {
+        const auto [first, last] = ThreadPool::block_range(n_pairs, b, pool_->size());
+        for (std::size_t p = first; p < last; ++p) outcomes_[p].kind = PairOutcome::Kind::apart;
+        evaluate_pairs(first, last, images_[b], [this](std::size_t p, const PairOutcome& o) { outcomes_[p] = o; });
+      });
+      for (const PairOutcome& o : outcomes_) accumulate(o);
     }
     // accelerations (walls: inverse mass 0), and the finiteness check of the whole step: any
     // non-finite value makes the sum non-finite. Each particle's nine values are summed apart
     // first, so that only one addition a particle waits for the previous one.
-    double check = 0;
-    for (std::size_t k = 0; k < n_; ++k) {
+    const auto accelerate = [this](std::size_t k) __attribute__((always_inline)) {
       acc_[k] = force_[k] * inv_mass_[k];
       acc_[n_ + k] = force_[n_ + k] * inv_mass_[k];
       acc_[2 * n_ + k] = force_[2 * n_ + k] * inv_inertia_[k];
       const double a = acc_[k] + acc_[n_ + k] + acc_[2 * n_ + k];
       const double x = integ_.position(k) + integ_.position(n_ + k) + integ_.position(2 * n_ + k);
       const double v = integ_.velocity(k) + integ_.velocity(n_ + k) + integ_.velocity(2 * n_ + k);
-      check += (a + x) + v;
+      return (a + x) + v;
+    };
+    double check = 0;
+    if (threads_ <= 1) {
+      for (std::size_t k = 0; k < n_; ++k) check += accelerate(k);
+    } else {
+      // (the blocks' partial sums: only whether the total is finite is used)
+      checks_.assign(pool_->size(), 0.0);
+      pool_->run([&](unsigned b) {
+        const auto [first, last] = ThreadPool::block_range(n_, b, pool_->size());
+        double sum = 0;
+        for (std::size_t k = first; k < last; ++k) sum += accelerate(k);
+        checks_[b] = sum;
+      });
+      for (const double c : checks_) check += c;
     }
     if (!std::isfinite(check)) report_non_finite();
   }
@@ -895,7 +1012,12 @@ class Simulation {
   std::vector<std::uint8_t> group_;
   std::vector<geometry::Polygon> body_, world_;
   std::vector<geometry::Box> box_;
-  geometry::Polygon image_;
+  geometry::Polygon image_;  // j's periodic image (serial path)
+  unsigned threads_ = 1;
+  std::optional<ThreadPool> pool_;         // threads_ > 1
+  std::vector<geometry::Polygon> images_;  // one image scratch per thread
+  std::vector<PairOutcome> outcomes_;      // per pair, when the pairs run on several threads
+  std::vector<double> checks_;             // per thread: the finiteness check's partial sums
   std::vector<std::uint32_t> walls_idx_;
   std::vector<double> wall_x0_;
   std::size_t n_bulk_ = 0;

@@ -1,0 +1,71 @@
+#pragma once
+/// @file
+/// `gouge::ThreadPool`: a fixed team of threads that runs one function on n fixed blocks of work.
+///
+/// The simulation's threads (Simulation::set_threads) go through it. The calling thread does
+/// block 0 and the workers blocks 1 … n − 1, so which block a thread gets never changes and a
+/// caller that reduces the blocks' results in block order gets the same bits for every run.
+///
+/// Waiting threads spin for a few microseconds, then sleep on a futex (std::atomic::wait): the
+/// hand-over between steps is fast on cores of their own, and a machine busy with other work
+/// loses no time slices to spinning (OpenMP's default policy, measured: a 32 × 32 run with 2
+/// threads beside one other process took 30 times longer than with 1 thread; docs/performance.md).
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+namespace gouge {
+
+/// A fixed team of threads (see the file comment).
+class ThreadPool {
+ public:
+  /// A team of n threads: the caller of run() and n − 1 workers (n ≥ 1; n = 1 starts none).
+  explicit ThreadPool(unsigned n);
+  /// A new team of the same size (a copied simulation gets threads of its own).
+  ThreadPool(const ThreadPool& other) : ThreadPool(other.size()) {}
+  ThreadPool& operator=(const ThreadPool&) = delete;
+  ~ThreadPool();
+
+  /// Number of blocks run() splits the work into (the team's size).
+  [[nodiscard]] unsigned size() const noexcept { return static_cast<unsigned>(workers_.size()) + 1; }
+
+  /// Calls f(block) for block = 0 … size() − 1, block 0 on the calling thread, and returns when
+  /// every call has returned. An exception from any call is rethrown here (the lowest block's).
+  /// Not reentrant: f must not call run() of the same pool.
+  template <class F>
+  void run(F&& f) {
+    using Fn = std::remove_reference_t<F>;
+    run_erased([](void* fn, unsigned block) { (*static_cast<Fn*>(fn))(block); },
+               const_cast<void*>(static_cast<const void*>(std::addressof(f))));
+  }
+
+  /// The half-open range of items [first, last) of block b when count items are split into
+  /// `blocks` nearly equal consecutive blocks.
+  struct Range {
+    std::size_t first, last;
+  };
+  [[nodiscard]] static Range block_range(std::size_t count, unsigned b, unsigned blocks) noexcept {
+    return {count * b / blocks, count * (b + 1) / blocks};
+  }
+
+ private:
+  using Task = void (*)(void*, unsigned);
+  void run_erased(Task task, void* fn);
+  void work(unsigned block);
+
+  std::vector<std::thread> workers_;
+  std::vector<std::exception_ptr> errors_;  // per block
+  Task task_ = nullptr;
+  void* fn_ = nullptr;
+  std::atomic<unsigned> generation_{0};  // bumped to start a round (or to stop)
+  std::atomic<unsigned> pending_{0};     // workers still running this round
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace gouge
