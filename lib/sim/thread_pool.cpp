@@ -1,5 +1,6 @@
 #include <gouge/sim/thread_pool.hpp>
 
+#include <chrono>
 #include <stdexcept>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -9,9 +10,13 @@
 namespace gouge {
 namespace {
 
-// Spins of a waiting thread before it sleeps: about 30 µs of pause instructions, longer than the
-// hand-over of a step's phases on cores of their own, far shorter than a scheduler's time slice.
+// A waiting thread spins with pause instructions (about 50 µs), then yields its core to any other
+// runnable thread while it checks again, for up to yield_time, and only then sleeps on a futex:
+// a sleeping thread takes hundreds of µs to wake on a virtual machine, longer than the serial
+// parts of a large sample's step, while yielding costs nothing on cores of their own and gives
+// the core away on a busy machine.
 constexpr int spins = 2048;
+constexpr auto yield_time = std::chrono::milliseconds(2);
 
 void relax() noexcept {
 #if defined(__x86_64__) || defined(__i386__)
@@ -26,6 +31,13 @@ void await_change(const std::atomic<unsigned>& a, unsigned old) noexcept {
   for (int k = 0; k < spins; ++k) {
     if (a.load(std::memory_order_acquire) != old) return;
     relax();
+  }
+  const auto until = std::chrono::steady_clock::now() + yield_time;
+  while (std::chrono::steady_clock::now() < until) {
+    for (int k = 0; k < 16; ++k) {
+      if (a.load(std::memory_order_acquire) != old) return;
+      std::this_thread::yield();
+    }
   }
   while (a.load(std::memory_order_acquire) == old) a.wait(old, std::memory_order_acquire);
 }

@@ -390,6 +390,8 @@ class Simulation {
   }
 
  private:
+  /// Chunks of the work shared by the threads (ThreadPool::run_chunks): pairs and particles.
+  static constexpr std::size_t pair_chunk = 128, particle_chunk = 64;
   /// The largest step count a checkpoint may hold: 2^53, where step × Δt stops being exact.
   static constexpr std::uint64_t max_checkpoint_steps = std::uint64_t{1} << 53;
   /// Kind of the in-memory archive that keeps the state while a restore is tried.
@@ -656,10 +658,7 @@ class Simulation {
     if (threads_ <= 1) {
       place(0, n_, known);
     } else {
-      pool_->run([&](unsigned b) {
-        const auto [first, last] = ThreadPool::block_range(n_, b, pool_->size());
-        place(first, last, known);
-      });
+      pool_->run_chunks(n_, particle_chunk, [&](unsigned, std::size_t first, std::size_t last) { place(first, last, known); });
     }
     const double* q = integ_.positions().data();
     last_q_.assign(q, q + 3 * n_);
@@ -880,8 +879,7 @@ class Simulation {
     } else {
       // the pairs in fixed blocks on the threads, then their sums in list order on this one
       outcomes_.resize(n_pairs);
-      pool_->run([&](unsigned b) {
-        const auto [first, last] = ThreadPool::block_range(n_pairs, b, pool_->size());
+      pool_->run_chunks(n_pairs, pair_chunk, [&](unsigned b, std::size_t first, std::size_t last) {
         for (std::size_t p = first; p < last; ++p) outcomes_[p].kind = PairOutcome::Kind::apart;
         evaluate_pairs(first, last, images_[b], [this](std::size_t p, const PairOutcome& o) { outcomes_[p] = o; });
       });

@@ -11,6 +11,7 @@
 /// loses no time slices to spinning (OpenMP's default policy, measured: a 32 × 32 run with 2
 /// threads beside one other process took 30 times longer than with 1 thread; docs/performance.md).
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -43,6 +44,17 @@ class ThreadPool {
     using Fn = std::remove_reference_t<F>;
     run_erased([](void* fn, unsigned block) { (*static_cast<Fn*>(fn))(block); },
                const_cast<void*>(static_cast<const void*>(std::addressof(f))));
+  }
+
+  /// Calls f(block, first, last) for the chunks [first, last) of `chunk` items that [0, count)
+  /// splits into, chunk c on block c mod size(): interleaved, so that work that varies along the items
+  /// is shared evenly, and the same chunks on the same blocks for a given count and size.
+  template <class F>
+  void run_chunks(std::size_t count, std::size_t chunk, F&& f) {
+    const std::size_t stride = chunk * size();
+    run([&](unsigned b) {
+      for (std::size_t first = chunk * b; first < count; first += stride) f(b, first, std::min(count, first + chunk));
+    });
   }
 
   /// The half-open range of items [first, last) of block b when count items are split into
