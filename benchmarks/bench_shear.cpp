@@ -11,6 +11,7 @@
 // has left (the figure to quote for steady shear: Verlet is the default integrator; BM_Shear's
 // rows compare builds).
 // BM_OverlapContacts: overlap() alone on the sheared 16 × 16 sample's contacts (the step's own pairs).
+// BM_OverlapReplay: overlap() on 20 consecutive steady steps' contacts, as the force loop meets them.
 // BM_ShearSize: the steady step of 16 × 16 to 128 × 128 with the phase clocks on: time per
 // particle-step, contacts per particle, Verlet-list builds per 1000 steps and the phase shares
 // (docs/performance.md, "Dynamics: cost and size").
@@ -194,6 +195,61 @@ void BM_OverlapContactsSteady(benchmark::State& state) {
                    static_cast<int>(state.range(1)));
 }
 
+/// overlap() on 20 consecutive steps' contacts of the steady N × N sample (GOUGE_BENCH_STATE
+/// applies), in the step's order, step after step, as the force loop meets them (the steps after
+/// the steady state, stepped on a copy; the cycle wraps from the last step to the first): the
+/// figure a per-contact memory of the kernel (a hint carried from step to step, docs/performance.md,
+/// "Approaches tried and rejected") is judged on. Counter: calls in the cycle.
+void BM_OverlapReplay(benchmark::State& state) {
+  using gouge::Vec2;
+  constexpr int steps = 20;
+  struct Call {
+    std::uint32_t a, na, b, nb, pair;  // offsets and counts in the vertex store, the pair (dense id)
+    gouge::geometry::Box box_a, box_b;
+  };
+  struct Replay {
+    std::vector<Vec2> vertices;
+    std::vector<Call> calls;
+  };
+  static std::map<int, Replay> cache;
+  const int n = static_cast<int>(state.range(0));
+  Replay& rp = cache[n];
+  if (rp.calls.empty()) {
+    auto sim = sheared<gouge::Gear5>(n, steady_transient_steps);  // a copy: the cached state stays as it is
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> ids;
+    const double width = sim.width();
+    for (int s = 0; s < steps; ++s) {
+      sim.step();
+      const auto pairs = sim.pairs();
+      const auto recs = sim.records();
+      for (std::size_t p = 0; p < pairs.size(); ++p) {
+        if (recs[p].active == 0) continue;
+        const std::uint32_t i = pairs[p].i, j = pairs[p].j;
+        const double shift = gouge::image_shift(sim.position(j).x() - sim.position(i).x(), width);
+        Call c;
+        c.a = static_cast<std::uint32_t>(rp.vertices.size());
+        for (const Vec2& v : sim.vertices(i)) rp.vertices.push_back(v);
+        c.na = static_cast<std::uint32_t>(rp.vertices.size()) - c.a;
+        c.b = static_cast<std::uint32_t>(rp.vertices.size());
+        for (const Vec2& v : sim.vertices(j)) rp.vertices.push_back({v.x() - shift, v.y()});
+        c.nb = static_cast<std::uint32_t>(rp.vertices.size()) - c.b;
+        c.box_a = gouge::geometry::bounding_box(std::span<const Vec2>(rp.vertices).subspan(c.a, c.na));
+        c.box_b = gouge::geometry::bounding_box(std::span<const Vec2>(rp.vertices).subspan(c.b, c.nb));
+        c.pair = ids.try_emplace({i, j}, static_cast<std::uint32_t>(ids.size())).first->second;
+        rp.calls.push_back(c);
+      }
+    }
+  }
+  const std::span<const Vec2> v(rp.vertices);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Call& c = rp.calls[k];
+    benchmark::DoNotOptimize(gouge::geometry::overlap(v.subspan(c.a, c.na), c.box_a, v.subspan(c.b, c.nb), c.box_b));
+    k = k + 1 == rp.calls.size() ? 0 : k + 1;
+  }
+  state.counters["calls"] = static_cast<double>(rp.calls.size());
+}
+
 }  // namespace
 
 // Args: {lattice size, phase timing}
@@ -206,3 +262,4 @@ BENCHMARK(BM_ShearSize<gouge::Gear5>)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit
 BENCHMARK(BM_ShearStep)->Args({16, 0})->Args({16, 1})->Args({32, 1})->Args({64, 1})->Args({128, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OverlapContacts)->Arg(16);
 BENCHMARK(BM_OverlapContactsSteady)->Args({16, 1})->Args({16, 4})->Args({16, 16})->Args({32, 1})->Args({64, 1})->Args({128, 1});
+BENCHMARK(BM_OverlapReplay)->Arg(16)->Arg(32);
