@@ -203,6 +203,30 @@ TEST_CASE("gouge-shear: the output cadence changes no event (detection samples e
   CHECK(events[0] == events[1]);
 }
 
+TEST_CASE("gouge-shear: --threads changes no output, also across a resume, and refuses 0") {
+  const std::string args = small + " --steps 6000";
+  const fs::path one = work / "threads_1", three = work / "threads_3";
+  fs::remove_all(one);
+  fs::remove_all(three);
+  REQUIRE(run(args + " --out " + one.string()).status == 0);
+  // three threads to step 3000, then two from the checkpoint on
+  const Run first = run(small + " --steps 3000 --threads 3 --out " + three.string());
+  INFO(first.err);
+  REQUIRE(first.status == 0);
+  const Run rest = run("--resume " + three.string() + " --steps 6000 --threads 2");
+  INFO(rest.err);
+  REQUIRE(rest.status == 0);
+  CHECK(slurp(three / "timeseries.csv") == slurp(one / "timeseries.csv"));
+  CHECK(slurp(three / "events.csv") == slurp(one / "events.csv"));
+  CHECK(slurp(three / "config.toml") == slurp(one / "config.toml"));  // not part of the configuration
+  const fs::path none = work / "threads_0";
+  fs::remove_all(none);
+  const Run zero = run(small + " --steps 100 --threads 0 --out " + none.string());
+  CHECK(zero.status == 2);
+  CHECK_THAT(zero.err, Catch::Contains("--threads"));
+  CHECK_FALSE(fs::exists(none));
+}
+
 TEST_CASE("gouge-shear: configuration errors name the key, exit non-zero and write nothing") {
   const fs::path dir = work / "never";
   fs::remove_all(dir);

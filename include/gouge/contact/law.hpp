@@ -7,7 +7,8 @@
 ///     as bytes; a default-constructed value is the history of a new contact);
 ///   - a pure, const evaluation `law.evaluate(in, history)` that maps the contact geometry, the
 ///     relative kinematics and the old history to the force and the NEW history. The simulation
-///     stores the history; output can therefore never change a trajectory;
+///     stores the history; output can therefore never change a trajectory. On several threads
+///     (Simulation::set_threads) the simulation calls it concurrently for different contacts;
 ///   - `law.stiffness_bound()`: the stiffest linear response it can give, from which the one
 ///     time-step rule (integrate/time_step.hpp) derives the largest stable Δt. A law that cannot
 ///     bound its response says so explicitly by returning `StiffnessBound::unstated()`; the check
