@@ -647,6 +647,7 @@ class Simulation {
       pair_cache_[p] = {0.0, 0.0, inv_sum > 0 ? 1.0 / inv_sum : mass_[i] * mass_[j] / (mass_[i] + mass_[j])};
     }
     last_q_.clear();
+    pairs_of_.first.clear();  // index_pairs() again before the next threaded step
   }
 
   // world_[k] has body_[k]'s vertex count (set-up copies body_), so only the vertices are written.
@@ -869,49 +870,145 @@ class Simulation {
   }
 
   void compute_forces() {
-    std::fill(force_.begin(), force_.end(), 0.0);
-    std::fill(wall_force_.begin(), wall_force_.end(), 0.0);
     stored_energy_ = 0;
     n_contacts_ = n_sliding_ = n_bulk_bulk_ = 0;
-    const std::size_t n_pairs = list_.pairs().size();
-    if (threads_ <= 1) {
-      evaluate_pairs(0, n_pairs, image_, [this](std::size_t, const PairOutcome& o) { accumulate(o); });
-    } else {
-      // the pairs in fixed blocks on the threads, then their sums in list order on this one
-      outcomes_.resize(n_pairs);
-      pool_->run_chunks(n_pairs, pair_chunk, [&](unsigned b, std::size_t first, std::size_t last) {
-        for (std::size_t p = first; p < last; ++p) outcomes_[p].kind = PairOutcome::Kind::apart;
-        evaluate_pairs(first, last, images_[b], [this](std::size_t p, const PairOutcome& o) { outcomes_[p] = o; });
-      });
-      for (const PairOutcome& o : outcomes_) accumulate(o);
+    if (threads_ > 1) {
+      compute_forces_threaded();
+      return;
     }
-    // accelerations (walls: inverse mass 0), and the finiteness check of the whole step: any
-    // non-finite value makes the sum non-finite. Each particle's nine values are summed apart
-    // first, so that only one addition a particle waits for the previous one.
-    const auto accelerate = [this](std::size_t k) __attribute__((always_inline)) {
-      acc_[k] = force_[k] * inv_mass_[k];
-      acc_[n_ + k] = force_[n_ + k] * inv_mass_[k];
-      acc_[2 * n_ + k] = force_[2 * n_ + k] * inv_inertia_[k];
-      const double a = acc_[k] + acc_[n_ + k] + acc_[2 * n_ + k];
-      const double x = integ_.position(k) + integ_.position(n_ + k) + integ_.position(2 * n_ + k);
-      const double v = integ_.velocity(k) + integ_.velocity(n_ + k) + integ_.velocity(2 * n_ + k);
-      return (a + x) + v;
-    };
+    std::fill(force_.begin(), force_.end(), 0.0);
+    std::fill(wall_force_.begin(), wall_force_.end(), 0.0);
+    evaluate_pairs(0, list_.pairs().size(), image_,
+                   [this](std::size_t, const PairOutcome& o) __attribute__((always_inline)) { accumulate(o); });
     double check = 0;
-    if (threads_ <= 1) {
-      for (std::size_t k = 0; k < n_; ++k) check += accelerate(k);
-    } else {
-      // (the blocks' partial sums: only whether the total is finite is used)
-      checks_.assign(pool_->size(), 0.0);
-      pool_->run([&](unsigned b) {
-        const auto [first, last] = ThreadPool::block_range(n_, b, pool_->size());
-        double sum = 0;
-        for (std::size_t k = first; k < last; ++k) sum += accelerate(k);
-        checks_[b] = sum;
-      });
-      for (const double c : checks_) check += c;
-    }
+    for (std::size_t k = 0; k < n_; ++k) check += accelerate(k);
     if (!std::isfinite(check)) report_non_finite();
+  }
+
+  /// Accelerations of particle k from its force (walls: inverse mass 0), and its share of the
+  /// finiteness check of the whole step: any non-finite value makes the sum non-finite. The
+  /// particle's nine values are summed apart first, so that only one addition a particle waits
+  /// for the previous one.
+  [[gnu::always_inline]] double accelerate(std::size_t k) noexcept {
+    acc_[k] = force_[k] * inv_mass_[k];
+    acc_[n_ + k] = force_[n_ + k] * inv_mass_[k];
+    acc_[2 * n_ + k] = force_[2 * n_ + k] * inv_inertia_[k];
+    const double a = acc_[k] + acc_[n_ + k] + acc_[2 * n_ + k];
+    const double x = integ_.position(k) + integ_.position(n_ + k) + integ_.position(2 * n_ + k);
+    const double v = integ_.velocity(k) + integ_.velocity(n_ + k) + integ_.velocity(2 * n_ + k);
+    return (a + x) + v;
+  }
+
+  /// The counters of a chunk of pairs (integers: their sum is exact in any order).
+  struct Tally {
+    std::uint32_t contacts = 0, sliding = 0, bulk_bulk = 0;
+    std::uint64_t multiple = 0, vanishing = 0;
+    bool contained = false;
+  };
+
+  /// compute_forces() on the threads. Each particle's force is the sum of its pairs' loads in
+  /// list order, as the serial loop adds them, and the stored energy and the wall loads are
+  /// summed in list order on this thread, so that every bit is the serial loop's.
+  void compute_forces_threaded() {
+    const std::size_t n_pairs = list_.pairs().size();
+    if (pairs_of_.first.size() != n_ + 1) index_pairs();
+    outcomes_.resize(n_pairs);
+    energies_.resize(n_pairs);
+    loads_.resize(n_pairs);
+    tallies_.assign(pool_->size(), Tally{});
+    pool_->run_chunks(n_pairs, pair_chunk, [&](unsigned b, std::size_t first, std::size_t last) {
+      Tally& t = tallies_[b];
+      for (std::size_t p = first; p < last; ++p) {
+        outcomes_[p].kind = PairOutcome::Kind::apart;
+        energies_[p] = 0.0;
+        loads_[p] = PairLoads{};
+      }
+      evaluate_pairs(first, last, images_[b], [&](std::size_t p, const PairOutcome& o) {
+        outcomes_[p] = o;
+        if (o.kind != PairOutcome::Kind::contact) {
+          t.contained = true;
+          return;
+        }
+        energies_[p] = o.energy;
+        loads_[p] = o.loads;
+        ++t.contacts;
+        t.sliding += o.sliding ? 1U : 0U;
+        t.bulk_bulk += !o.wall_i && !o.wall_j ? 1U : 0U;
+        t.multiple += o.multiple ? 1U : 0U;
+        t.vanishing += o.vanishing ? 1U : 0U;
+      });
+    });
+    for (const Tally& t : tallies_) {
+      if (t.contained) {  // the first containment in list order, as the serial loop stops at it
+        for (const PairOutcome& o : outcomes_)
+          if (o.kind == PairOutcome::Kind::i_in_j || o.kind == PairOutcome::Kind::j_in_i) accumulate(o);
+      }
+      n_contacts_ += t.contacts;
+      n_sliding_ += t.sliding;
+      n_bulk_bulk_ += t.bulk_bulk;
+      multiple_crossings_ += t.multiple;
+      vanishing_lines_ += t.vanishing;
+    }
+    for (const double e : energies_) stored_energy_ += e;  // (+0 for the pairs apart: exact)
+    std::fill(wall_force_.begin(), wall_force_.end(), 0.0);
+    for (const std::uint32_t p : wall_pairs_) {
+      const PairOutcome& o = outcomes_[p];
+      if (o.kind != PairOutcome::Kind::contact) continue;
+      if (o.wall_i) add_wall_load(o.i, o.loads.force_i);
+      if (o.wall_j) add_wall_load(o.j, -o.loads.force_i);
+    }
+    // each particle's force from its pairs (0 + the loads in list order), then its accelerations
+    checks_.assign(pool_->size(), 0.0);
+    pool_->run_chunks(n_, particle_chunk, [&](unsigned b, std::size_t first, std::size_t last) {
+      double sum = 0;
+      for (std::size_t k = first; k < last; ++k) {
+        double fx = 0, fy = 0, torque = 0;
+        for (std::uint32_t e = pairs_of_.first[k]; e < pairs_of_.first[k + 1]; ++e) {
+          // (the pairs apart add +0, which leaves sums that start at +0 as they are)
+          const std::uint32_t entry = pairs_of_.entries[e];
+          const PairLoads& l = loads_[entry >> 1];
+          if ((entry & 1U) == 0) {  // k is the pair's i
+            fx += l.force_i.x();
+            fy += l.force_i.y();
+            torque += l.torque_i;
+          } else {
+            fx -= l.force_i.x();
+            fy -= l.force_i.y();
+            torque += l.torque_j;
+          }
+        }
+        force_[k] = fx;
+        force_[n_ + k] = fy;
+        force_[2 * n_ + k] = torque;
+        sum += accelerate(k);
+      }
+      checks_[b] = sum;
+    });
+    double check = 0;  // (the chunks' partial sums: only whether the total is finite is used)
+    for (const double c : checks_) check += c;
+    if (!std::isfinite(check)) report_non_finite();
+  }
+
+  /// For the threads: each particle's pairs in list order (entry 2p for the pair's i, 2p + 1 for
+  /// its j) and the pairs with a wall particle; after each list build.
+  void index_pairs() {
+    const auto pairs = list_.pairs();
+    pairs_of_.first.assign(n_ + 1, 0);
+    for (const NeighborPair& q : pairs) {
+      ++pairs_of_.first[q.i + 1];
+      ++pairs_of_.first[q.j + 1];
+    }
+    for (std::size_t k = 0; k < n_; ++k) pairs_of_.first[k + 1] += pairs_of_.first[k];
+    pairs_of_.entries.resize(2 * pairs.size());
+    std::vector<std::uint32_t>& next = pairs_of_.next;
+    next.assign(pairs_of_.first.begin(), pairs_of_.first.end() - 1);
+    wall_pairs_.clear();
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const std::uint32_t i = pairs[p].i, j = pairs[p].j, code = static_cast<std::uint32_t>(2 * p);
+      pairs_of_.entries[next[i]++] = code;
+      pairs_of_.entries[next[j]++] = code + 1;
+      if (kind_[i] != sample::Kind::bulk || kind_[j] != sample::Kind::bulk) wall_pairs_.push_back(static_cast<std::uint32_t>(p));
+    }
   }
 
   /// True when the projections of a and of b (shifted by −shift in x) on u do not overlap;
@@ -1016,6 +1113,13 @@ class Simulation {
   std::vector<geometry::Polygon> images_;  // one image scratch per thread
   std::vector<PairOutcome> outcomes_;      // per pair, when the pairs run on several threads
   std::vector<double> checks_;             // per thread: the finiteness check's partial sums
+  std::vector<double> energies_;           // per pair: its stored energy (0 when apart)
+  std::vector<PairLoads> loads_;           // per pair: its loads (0 when apart)
+  std::vector<Tally> tallies_;             // per thread
+  struct PairIndex {
+    std::vector<std::uint32_t> first, entries, next;  // CSR: particle k's entries [first[k], first[k + 1])
+  } pairs_of_;
+  std::vector<std::uint32_t> wall_pairs_;  // the pairs with a wall particle, in list order
   std::vector<std::uint32_t> walls_idx_;
   std::vector<double> wall_x0_;
   std::size_t n_bulk_ = 0;
