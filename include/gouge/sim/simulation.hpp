@@ -915,15 +915,15 @@ class Simulation {
     outcomes_.resize(n_pairs);
     energies_.resize(n_pairs);
     loads_.resize(n_pairs);
-    tallies_.assign(pool_->size(), Tally{});
+    tallies_.assign(pool_->size(), {});
     pool_->run_chunks(n_pairs, pair_chunk, [&](unsigned b, std::size_t first, std::size_t last) {
-      Tally& t = tallies_[b];
+      Tally& t = tallies_[b].value;
       for (std::size_t p = first; p < last; ++p) {
         outcomes_[p].kind = PairOutcome::Kind::apart;
         energies_[p] = 0.0;
         loads_[p] = PairLoads{};
       }
-      evaluate_pairs(first, last, images_[b], [&](std::size_t p, const PairOutcome& o) {
+      evaluate_pairs(first, last, images_[b].value, [&](std::size_t p, const PairOutcome& o) {
         outcomes_[p] = o;
         if (o.kind != PairOutcome::Kind::contact) {
           t.contained = true;
@@ -938,7 +938,7 @@ class Simulation {
         t.vanishing += o.vanishing ? 1U : 0U;
       });
     });
-    for (const Tally& t : tallies_) {
+    for (const auto& [t] : tallies_) {
       if (t.contained) {  // the first containment in list order, as the serial loop stops at it
         for (const PairOutcome& o : outcomes_)
           if (o.kind == PairOutcome::Kind::i_in_j || o.kind == PairOutcome::Kind::j_in_i) accumulate(o);
@@ -958,7 +958,7 @@ class Simulation {
       if (o.wall_j) add_wall_load(o.j, -o.loads.force_i);
     }
     // each particle's force from its pairs (0 + the loads in list order), then its accelerations
-    checks_.assign(pool_->size(), 0.0);
+    checks_.assign(pool_->size(), {});
     pool_->run_chunks(n_, particle_chunk, [&](unsigned b, std::size_t first, std::size_t last) {
       double sum = 0;
       for (std::size_t k = first; k < last; ++k) {
@@ -982,10 +982,10 @@ class Simulation {
         force_[2 * n_ + k] = torque;
         sum += accelerate(k);
       }
-      checks_[b] = sum;
+      checks_[b].value = sum;
     });
     double check = 0;  // (the chunks' partial sums: only whether the total is finite is used)
-    for (const double c : checks_) check += c;
+    for (const auto& [c] : checks_) check += c;
     if (!std::isfinite(check)) report_non_finite();
   }
 
@@ -1110,12 +1110,12 @@ class Simulation {
   geometry::Polygon image_;  // j's periodic image (serial path)
   unsigned threads_ = 1;
   std::optional<ThreadPool> pool_;         // threads_ > 1
-  std::vector<geometry::Polygon> images_;  // one image scratch per thread
+  std::vector<Padded<geometry::Polygon>> images_;  // one image scratch per thread
   std::vector<PairOutcome> outcomes_;      // per pair, when the pairs run on several threads
-  std::vector<double> checks_;             // per thread: the finiteness check's partial sums
+  std::vector<Padded<double>> checks_;             // per thread: the finiteness check's partial sums
   std::vector<double> energies_;           // per pair: its stored energy (0 when apart)
   std::vector<PairLoads> loads_;           // per pair: its loads (0 when apart)
-  std::vector<Tally> tallies_;             // per thread
+  std::vector<Padded<Tally>> tallies_;             // per thread
   struct PairIndex {
     std::vector<std::uint32_t> first, entries, next;  // CSR: particle k's entries [first[k], first[k + 1])
   } pairs_of_;

@@ -23,6 +23,13 @@
 
 namespace gouge {
 
+/// A value on cache lines of its own: per-thread data in an array, which threads would otherwise
+/// slow each other down by writing to the same line (false sharing).
+template <class T>
+struct alignas(64) Padded {
+  T value{};
+};
+
 /// A fixed team of threads (see the file comment).
 class ThreadPool {
  public:
