@@ -407,16 +407,19 @@ int execute(const fs::path& dir, const Run& run) {
     std::fprintf(stderr, "gouge-campaign: %s: %s\n", run.id.c_str(), e.what());
     return experiment::exit_io;
   }
-  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  const RunProgress after = inspect(dir, run);
-  if (after.steps > before.steps) {
-    const fs::path log = d / "sessions.csv";
-    std::string text = fs::exists(log, ec) ? io::read_file(log) : std::string(sessions_header) + "\n";
-    text += fmt::format("{},{},{},{},{}\n", csv_cell(machine_description()), before.steps, after.steps,
-                        number(after.wall_seconds - before.wall_seconds), number(cpu));
-    io::write_file_atomic(log, text);
-  }
+  record_session(dir, run, before, static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC);
   return code;
+}
+
+void record_session(const fs::path& dir, const Run& run, const RunProgress& before, double cpu_seconds) {
+  const RunProgress after = inspect(dir, run);
+  if (after.steps <= before.steps && !(cpu_seconds > 0)) return;
+  const fs::path log = run_dir(dir, run) / "sessions.csv";
+  std::error_code ec;
+  std::string text = fs::exists(log, ec) ? io::read_file(log) : std::string(sessions_header) + "\n";
+  text += fmt::format("{},{},{},{},{}\n", csv_cell(machine_description()), before.steps, std::max(after.steps, before.steps),
+                      number(std::max(after.wall_seconds - before.wall_seconds, 0.0)), number(cpu_seconds));
+  io::write_file_atomic(log, text);
 }
 
 std::vector<std::string> merge(const fs::path& dir, const Campaign& c) {

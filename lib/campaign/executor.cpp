@@ -17,6 +17,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -127,7 +128,24 @@ std::vector<Failure> run_pool(const fs::path& dir, const Campaign& c, const std:
     return t > 0 ? (work0 - left) / t : 0.0;
   };
 
-  std::map<pid_t, std::size_t> running;
+  // a worker's run and its state when it started (a worker stopped by a signal writes no session:
+  // this process records it, with the CPU time wait4() reports)
+  struct Worker {
+    std::size_t run;
+    RunProgress before;
+  };
+  std::map<pid_t, Worker> running;
+  const auto reap = [&](pid_t pid, const Worker& w, int ws, const rusage& usage) {
+    if (!WIFSIGNALED(ws)) return;
+    const double cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                       1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    try {
+      record_session(dir, c.runs[w.run], w.before, cpu);
+    } catch (const std::exception& e) {
+      std::fprintf(o.out, "gouge-campaign: %s (pid %d): its session is not recorded: %s\n", c.runs[w.run].id.c_str(),
+                   pid, e.what());
+    }
+  };
   std::vector<Failure> failures;
   std::size_t next = 0;
   double last_report = 0;
@@ -142,16 +160,19 @@ std::vector<Failure> run_pool(const fs::path& dir, const Campaign& c, const std:
       const Run& r = c.runs[todo[next++]];
       std::vector<std::string> args = o.arguments;
       args.insert(args.end(), {"--only", r.id});
-      running.emplace(spawn(o.program, args, dir / "logs" / (r.id + ".log")), todo[next - 1]);
+      const RunProgress before = inspect(dir, r);
+      running.emplace(spawn(o.program, args, dir / "logs" / (r.id + ".log")), Worker{todo[next - 1], before});
       std::fprintf(o.out, "gouge-campaign: started %s (log: %s)\n", r.id.c_str(), (dir / "logs" / (r.id + ".log")).c_str());
       std::fflush(o.out);
     }
     if (stop_signal != 0) {
-      for (const auto& [pid, i] : running) kill(pid, SIGTERM);
-      for (const auto& [pid, i] : running) {
+      for (const auto& [pid, w] : running) kill(pid, SIGTERM);
+      for (const auto& [pid, w] : running) {
         int ws = 0;
-        while (waitpid(pid, &ws, 0) < 0 && errno == EINTR) {}
-        failures.push_back({c.runs[i].id, 128 + stop_signal});
+        rusage usage{};
+        while (wait4(pid, &ws, 0, &usage) < 0 && errno == EINTR) {}
+        reap(pid, w, ws, usage);
+        failures.push_back({c.runs[w.run].id, 128 + stop_signal});
       }
       running.clear();
       for (; next < todo.size(); ++next) failures.push_back({c.runs[todo[next]].id, 128 + stop_signal});
@@ -160,11 +181,13 @@ std::vector<Failure> run_pool(const fs::path& dir, const Campaign& c, const std:
       break;
     }
     int ws = 0;
-    const pid_t pid = waitpid(-1, &ws, WNOHANG);
+    rusage usage{};
+    const pid_t pid = wait4(-1, &ws, WNOHANG, &usage);
     if (pid > 0) {
       const auto it = running.find(pid);
       if (it == running.end()) continue;
-      const Run& r = c.runs[it->second];
+      const Run& r = c.runs[it->second.run];
+      reap(pid, it->second, ws, usage);
       const int status = exit_status(ws);
       running.erase(it);
       if (status != 0) {

@@ -106,8 +106,13 @@ p.send_signal(signal.SIGTERM)
 stdout, stderr = p.communicate()
 check(p.returncode == 130, f"SIGTERM stops the campaign with status 130 (got {p.returncode}: {stderr})")
 check("continue from their checkpoints" in stdout, "and says the runs continue next time")
+sessions = b / "runs" / "lambda=1.0_orientation=H_seed=1" / "sessions.csv"
+stopped = rows(sessions) if sessions.exists() else []
+check(len(stopped) == 1 and float(stopped[0]["cpu_seconds"]) > 0,
+      f"the stopped worker's session is recorded with its CPU time ({stopped})")
 run(mini, "--out", b, "--progress-every", 0)
 check(all((b / n).read_bytes() == v for n, v in tables.items()), "the continued campaign's tables are byte-identical")
+check(len(rows(sessions)) == 2, "and the continuation adds its own session")
 
 # extended to a larger strain
 c = work / "c"

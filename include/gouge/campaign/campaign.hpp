@@ -105,6 +105,12 @@ struct RunProgress {
 /// code (experiment::ExitCode); the experiment's messages go to stdout and stderr.
 int execute(const std::filesystem::path& dir, const Run& run);
 
+/// Appends a session of `run` to its sessions.csv: from `before` (its state when the session
+/// started) to its last checkpoint now, with the CPU seconds the session spent (those after the
+/// last checkpoint included, as a session killed midway spent them too). Nothing when neither
+/// steps were made nor CPU time spent.
+void record_session(const std::filesystem::path& dir, const Run& run, const RunProgress& before, double cpu_seconds);
+
 /// Writes, each atomically, DIR/catalogue.csv (every event of every run, the run's id and key
 /// values first), DIR/intervals.csv (per run and interval of Campaign::dgamma: stiffness Δτ/Δγ,
 /// F_s/F_n at its end, whether an avalanche starts in it) and DIR/runs.csv (one row per run:
