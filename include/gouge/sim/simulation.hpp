@@ -40,6 +40,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -906,31 +907,37 @@ class Simulation {
     bool contained = false;
   };
 
+  /// The threads' results for pair_chunk consecutive pairs, on cache lines of their own (two
+  /// threads write neighbouring chunks): loads and energy (0 when apart), what was found.
+  struct alignas(64) PairChunk {
+    std::array<PairLoads, pair_chunk> loads;
+    std::array<double, pair_chunk> energy;
+    std::array<typename PairOutcome::Kind, pair_chunk> kind;
+  };
+
   /// compute_forces() on the threads. Each particle's force is the sum of its pairs' loads in
   /// list order, as the serial loop adds them, and the stored energy and the wall loads are
   /// summed in list order on this thread, so that every bit is the serial loop's.
   void compute_forces_threaded() {
     const std::size_t n_pairs = list_.pairs().size();
     if (pairs_of_.first.size() != n_ + 1) index_pairs();
-    outcomes_.resize(n_pairs);
-    energies_.resize(n_pairs);
-    loads_.resize(n_pairs);
+    chunks_.resize((n_pairs + pair_chunk - 1) / pair_chunk);
     tallies_.assign(pool_->size(), {});
     pool_->run_chunks(n_pairs, pair_chunk, [&](unsigned b, std::size_t first, std::size_t last) {
       Tally& t = tallies_[b].value;
-      for (std::size_t p = first; p < last; ++p) {
-        outcomes_[p].kind = PairOutcome::Kind::apart;
-        energies_[p] = 0.0;
-        loads_[p] = PairLoads{};
-      }
+      PairChunk& chunk = chunks_[first / pair_chunk];
+      chunk.kind.fill(PairOutcome::Kind::apart);
+      chunk.energy.fill(0.0);
+      chunk.loads.fill(PairLoads{});
       evaluate_pairs(first, last, images_[b].value, [&](std::size_t p, const PairOutcome& o) {
-        outcomes_[p] = o;
+        const std::size_t q = p - first;
+        chunk.kind[q] = o.kind;
         if (o.kind != PairOutcome::Kind::contact) {
           t.contained = true;
           return;
         }
-        energies_[p] = o.energy;
-        loads_[p] = o.loads;
+        chunk.energy[q] = o.energy;
+        chunk.loads[q] = o.loads;
         ++t.contacts;
         t.sliding += o.sliding ? 1U : 0U;
         t.bulk_bulk += !o.wall_i && !o.wall_j ? 1U : 0U;
@@ -940,8 +947,15 @@ class Simulation {
     });
     for (const auto& [t] : tallies_) {
       if (t.contained) {  // the first containment in list order, as the serial loop stops at it
-        for (const PairOutcome& o : outcomes_)
-          if (o.kind == PairOutcome::Kind::i_in_j || o.kind == PairOutcome::Kind::j_in_i) accumulate(o);
+        for (std::size_t p = 0; p < n_pairs; ++p) {
+          const auto kind = chunks_[p / pair_chunk].kind[p % pair_chunk];
+          if (kind == PairOutcome::Kind::apart || kind == PairOutcome::Kind::contact) continue;
+          PairOutcome o;
+          o.i = list_.pairs()[p].i;
+          o.j = list_.pairs()[p].j;
+          o.kind = kind;
+          accumulate(o);  // throws
+        }
       }
       n_contacts_ += t.contacts;
       n_sliding_ += t.sliding;
@@ -949,13 +963,16 @@ class Simulation {
       multiple_crossings_ += t.multiple;
       vanishing_lines_ += t.vanishing;
     }
-    for (const double e : energies_) stored_energy_ += e;  // (+0 for the pairs apart: exact)
+    for (std::size_t p = 0; p < n_pairs; ++p)  // (+0 for the pairs apart: exact)
+      stored_energy_ += chunks_[p / pair_chunk].energy[p % pair_chunk];
     std::fill(wall_force_.begin(), wall_force_.end(), 0.0);
     for (const std::uint32_t p : wall_pairs_) {
-      const PairOutcome& o = outcomes_[p];
-      if (o.kind != PairOutcome::Kind::contact) continue;
-      if (o.wall_i) add_wall_load(o.i, o.loads.force_i);
-      if (o.wall_j) add_wall_load(o.j, -o.loads.force_i);
+      const PairChunk& chunk = chunks_[p / pair_chunk];
+      if (chunk.kind[p % pair_chunk] != PairOutcome::Kind::contact) continue;
+      const std::uint32_t i = list_.pairs()[p].i, j = list_.pairs()[p].j;
+      const Vec2& f = chunk.loads[p % pair_chunk].force_i;
+      if (kind_[i] != sample::Kind::bulk) add_wall_load(i, f);
+      if (kind_[j] != sample::Kind::bulk) add_wall_load(j, -f);
     }
     // each particle's force from its pairs (0 + the loads in list order), then its accelerations
     checks_.assign(pool_->size(), {});
@@ -966,7 +983,8 @@ class Simulation {
         for (std::uint32_t e = pairs_of_.first[k]; e < pairs_of_.first[k + 1]; ++e) {
           // (the pairs apart add +0, which leaves sums that start at +0 as they are)
           const std::uint32_t entry = pairs_of_.entries[e];
-          const PairLoads& l = loads_[entry >> 1];
+          const std::uint32_t p = entry >> 1;
+          const PairLoads& l = chunks_[p / pair_chunk].loads[p % pair_chunk];
           if ((entry & 1U) == 0) {  // k is the pair's i
             fx += l.force_i.x();
             fy += l.force_i.y();
@@ -1111,10 +1129,8 @@ class Simulation {
   unsigned threads_ = 1;
   std::optional<ThreadPool> pool_;         // threads_ > 1
   std::vector<Padded<geometry::Polygon>> images_;  // one image scratch per thread
-  std::vector<PairOutcome> outcomes_;      // per pair, when the pairs run on several threads
   std::vector<Padded<double>> checks_;             // per thread: the finiteness check's partial sums
-  std::vector<double> energies_;           // per pair: its stored energy (0 when apart)
-  std::vector<PairLoads> loads_;           // per pair: its loads (0 when apart)
+  std::vector<PairChunk> chunks_;          // the pairs' results, when they run on several threads
   std::vector<Padded<Tally>> tallies_;             // per thread
   struct PairIndex {
     std::vector<std::uint32_t> first, entries, next;  // CSR: particle k's entries [first[k], first[k + 1])
