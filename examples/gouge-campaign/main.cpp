@@ -64,7 +64,7 @@ int report_failures(const std::vector<campaign::Failure>& failures) {
 /// The runs of one MPI rank: the not-done runs are shared by a longest-work-first partition,
 /// which every rank computes from the same state on disk before any of them starts. A problem on
 /// one rank never leaves the others waiting: every step ends in a collective that all ranks reach.
-int run_mpi(int& argc, char**& argv, const fs::path& dir, const campaign::Campaign& c) {
+int run_mpi(int& argc, char**& argv, const fs::path& dir, const campaign::Campaign& c, unsigned threads) {
   const campaign::MpiWorld world(argc, argv);
   const auto problem = [&](const std::exception& e) {
     std::fprintf(stderr, "gouge-campaign: rank %d: %s\n", world.rank(), e.what());
@@ -94,7 +94,7 @@ int run_mpi(int& argc, char**& argv, const fs::path& dir, const campaign::Campai
     std::fflush(stdout);
     int code = 0;
     try {
-      code = campaign::execute(dir, r);
+      code = campaign::execute(dir, r, threads);
     } catch (const std::exception& e) {
       code = problem(e);
     }
@@ -124,12 +124,15 @@ int main(int argc, char** argv) {
       "130 stopped by a signal. See docs/campaign.md.\n");
   std::string file, out;
   std::vector<std::string> only;
-  unsigned jobs = 0;
+  unsigned jobs = 0, threads = 1;
   double progress_every = 60;
   bool print_example = false, do_list = false, do_merge = false;
   app.add_option("campaign", file, "campaign file (TOML; docs/campaign.md)");
   auto* o_out = app.add_option("--out", out, "campaign directory (created if needed)");
   auto* o_jobs = app.add_option("--jobs", jobs, "processes at a time in the local pool (default: all cores)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", threads,
+                 "threads of each run (gouge-shear --threads; default 1: with --jobs, jobs x threads <= cores)")
+      ->check(CLI::Range(1U, 1024U));
   app.add_option("--progress-every", progress_every, "seconds between progress lines (0: only when a run ends)")
       ->check(CLI::NonNegativeNumber);
   auto* o_only = app.add_option("--only", only, "make this run (id or index of --list) in this process, without merging")
@@ -167,17 +170,18 @@ int main(int argc, char** argv) {
     if (ec) throw io::IoError(fmt::format("{}: cannot create: {}", (dir / "runs").string(), ec.message()));
     if (!only.empty()) {
       int worst = 0;
-      for (const auto& what : only) worst = std::max(worst, campaign::execute(dir, c.runs[find_run(c, what)]));
+      for (const auto& what : only)
+        worst = std::max(worst, campaign::execute(dir, c.runs[find_run(c, what)], threads));
       return worst;
     }
-    if (campaign::launched_by_mpi()) return run_mpi(argc, argv, dir, c);
+    if (campaign::launched_by_mpi()) return run_mpi(argc, argv, dir, c, threads);
     const experiment::RunLock lock(dir);
     io::write_file_atomic(dir / "campaign.toml", c.text);
     if (do_merge) return write_tables(dir, c);
     campaign::PoolOptions o;
     o.jobs = jobs > 0 ? jobs : std::max(1U, std::thread::hardware_concurrency());
     o.program = fs::read_symlink("/proc/self/exe");
-    o.arguments = {file, "--out", dir.string()};
+    o.arguments = {file, "--out", dir.string(), "--threads", std::to_string(threads)};
     o.progress_every = progress_every;
     const auto todo = campaign::runs_to_do(dir, c);
     std::printf("gouge-campaign: %zu of %zu runs to make or continue, %zu at a time; %s\n", todo.size(), c.runs.size(),

@@ -384,11 +384,11 @@ RunProgress inspect(const fs::path& dir, const Run& run) {
   return p;
 }
 
-int execute(const fs::path& dir, const Run& run) {
+int execute(const fs::path& dir, const Run& run, unsigned threads) {
   const fs::path d = run_dir(dir, run);
   const experiment::RunPaths paths(d);
   const RunProgress before = inspect(dir, run);
-  experiment::Request req{run.config, d, experiment::ExistingRun::refuse};
+  experiment::Request req{run.config, d, experiment::ExistingRun::refuse, threads};
   std::error_code ec;
   if (fs::exists(paths.config, ec)) {
     req.mode = experiment::ExistingRun::resume;

@@ -110,8 +110,9 @@ sessions = b / "runs" / "lambda=1.0_orientation=H_seed=1" / "sessions.csv"
 stopped = rows(sessions) if sessions.exists() else []
 check(len(stopped) == 1 and float(stopped[0]["cpu_seconds"]) > 0,
       f"the stopped worker's session is recorded with its CPU time ({stopped})")
-run(mini, "--out", b, "--progress-every", 0)
-check(all((b / n).read_bytes() == v for n, v in tables.items()), "the continued campaign's tables are byte-identical")
+run(mini, "--out", b, "--progress-every", 0, "--threads", 2)
+check(all((b / n).read_bytes() == v for n, v in tables.items()),
+      "the campaign continued on 2 threads a run has byte-identical tables")
 check(len(rows(sessions)) == 2, "and the continuation adds its own session")
 
 # extended to a larger strain

@@ -102,8 +102,9 @@ struct RunProgress {
 /// Makes or continues `run` in this process (a fresh run, or a resume from its checkpoint; the
 /// checkpoint's configuration must be the run's, except its strain), then appends the session to
 /// the run's sessions.csv (machine, steps, wall and CPU seconds). Returns the experiment's exit
-/// code (experiment::ExitCode); the experiment's messages go to stdout and stderr.
-int execute(const std::filesystem::path& dir, const Run& run);
+/// code (experiment::ExitCode); the experiment's messages go to stdout and stderr. `threads`:
+/// Simulation::set_threads for the run (the results do not depend on it).
+int execute(const std::filesystem::path& dir, const Run& run, unsigned threads = 1);
 
 /// Appends a session of `run` to its sessions.csv: from `before` (its state when the session
 /// started) to its last checkpoint now, with the CPU seconds the session spent (those after the
