@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/report on a tiny campaign made from the 8x8 fixture run of the figure tests (figures:run):
-# copies of it whose config.toml says seed 2, lambda 2.3 V, run.dt halved and the paper's literal
-# damping, so that every section has data, plus a run without events or summary.json yet and an
+# copies of it whose config.toml says seed 2, lambda 2.3 V, run.dt halved, the paper's literal
+# damping, the paper's event definition and the paper's shear rate, so that every section has data, plus a run without events or summary.json yet and an
 # empty directory that runs.csv calls new. Asserts that reproduction.md has a section per
 # figure and for both checks, that every PNG it references exists and is not empty, that the page
 # is the same when made twice, and that bad input (no results directory; a run without events.csv)
@@ -28,6 +28,8 @@ copy seed2 's/^(seed +)= 1 /\1= 2 /'
 copy V 's/^(lambda +)= 1\.0 /\1= 2.3 /; s/^(orientation +)= "H"/\1= "V"/'
 copy half_dt 's/^(dt +)= 0\.005 /\1= 0.0025 /'
 copy literal 's/^(damping +)= "calibrated"/\1= "paper-literal"/'
+copy paperdef 's/^(k0_method +)= "baseline"/\1= "profile"/; s/^(threshold_factor +)= 2\.0 /\1= 1.0 /; s/^(min_quiet_gap +)= 0\.5 /\1= 0.0 /'
+copy slow 's/^(shear_rate +)= 0\.00125 /\1= 1.25e-05 /'
 # A run that has just started (no event yet, no summary.json) and one that has not (status new).
 copy young 's/^(seed +)= 1 /\1= 3 /'
 head -n 2 "$runs/young/events.csv" >"$work/header" && mv "$work/header" "$runs/young/events.csv"
@@ -36,6 +38,8 @@ mkdir "$runs/fresh"
 grep -q '^seed *= 2 ' "$runs/seed2/config.toml" || fail "could not edit the seed of the copy"
 grep -q '^dt *= 0.0025 ' "$runs/half_dt/config.toml" || fail "could not edit the time step of the copy"
 grep -q '^damping *= "paper-literal"' "$runs/literal/config.toml" || fail "could not edit the damping of the copy"
+grep -q '^min_quiet_gap *= 0.0 ' "$runs/paperdef/config.toml" || fail "could not edit the event definition of the copy"
+grep -q '^shear_rate *= 1.25e-05 ' "$runs/slow/config.toml" || fail "could not edit the shear rate of the copy"
 # runs.csv with a machine and CPU time for one run (the others fall back to summary.json).
 printf 'run,target_strain,strain,steps,n_events,wall_seconds,cpu_seconds,machine,status\ndefault,0.3,0.3,1,1,1,12.5,testbox,done\nfresh,0.3,0,0,0,,,,new\n' \
   >"$work/campaign/runs.csv"
@@ -48,13 +52,15 @@ run_report --results "$work/campaign" --out "$docs" >"$work/stdout" 2>"$work/std
 md=$docs/reproduction.md
 [[ -s "$md" ]] || fail "$md was not written"
 for section in "Fig. 2:" "Fig. 4:" "Fig. 5:" "Fig. 6a:" "Fig. 6b:" "Fig. 7a:" "Fig. 7b:" "Fig. 8:" "Fig. 9:" \
-               "Fig. 10:" "Fig. 11:" "Fig. 12:" "The time-step check" "Damping:" "## The runs" "Where ours differ"; do
+               "Fig. 10:" "Fig. 11:" "Fig. 12:" "The time-step check" "The paper's event definition" \
+               "The paper's shear rate" "Damping:" "## The runs" "Where ours differ"; do
   grep -q "^## .*$section\|^$section" "$md" || fail "$md: no section '$section'"
 done
 grep -q '| testbox |' "$md" || fail "$md: the machine of runs.csv is not in the runs table"
 grep -q 'Not started yet (no output, or status new in runs.csv): `fresh`' "$md" || fail "$md: the run not started is not listed"
 grep -q 'Left out, not enough data: .*seed 3 (0 steady events)' "$md" || fail "$md: the run without events is not left out"
-grep -q 'Not yet run' "$md" && fail "$md: a check says 'not yet run' though the campaign has both runs"
+grep -q 'Not yet run' "$md" && fail "$md: a check says 'not yet run' though the campaign has its runs"
+grep -q 'The comparison failed' "$md" && fail "$md: a comparison failed: $(grep 'The comparison failed' "$md")"
 n=0
 while IFS= read -r png; do
   [[ -s "$docs/$png" ]] || fail "$md references $png, which does not exist in $docs"
