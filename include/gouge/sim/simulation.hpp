@@ -13,7 +13,8 @@
 ///   5. a non-finite value, a position the neighbour grid cannot index (step 2) or a containment
 ///      stops the step with a SimulationError;
 ///   6. the integrator corrects with the accelerations; the walls are put on their lines again.
-/// Nothing in the loop allocates (after the first steps) or calls a virtual function.
+/// Nothing in the loop allocates (after the first steps) or calls a virtual function. On several
+/// threads (set_threads) steps 3 and 4 run in fixed chunks, with the same results.
 ///
 /// The default Simulation<DefaultLaw, Gear5> and Simulation<DefaultLaw, VelocityVerlet> are
 /// compiled into gouge::core (lib/sim/simulation.cpp).
@@ -149,9 +150,10 @@ class Simulation {
   /// Forgets the accumulated phase times.
   void reset_phase_times() noexcept { times_ = {}; }
 
-  /// Computes the contacts and the world vertices on n threads (1 by default: the serial loop).
-  /// The pairs are split into fixed blocks and their forces summed in list order, so that the
-  /// trajectory is bit for bit the same for every n (thread_pool.hpp). Pays from about 32 × 32
+  /// Computes the contacts, the world vertices and the forces on n threads (1 by default: the
+  /// serial loop). The pairs are split into fixed chunks and each particle's force is summed from
+  /// its pairs in list order, as the serial loop adds them, so that the trajectory is bit for bit
+  /// the same for every n (thread_pool.hpp). Pays from about 32 × 32
   /// particles on (docs/performance.md). The law's evaluate() is then called concurrently (it
   /// is const and pure).
   /// Throws std::invalid_argument for n = 0.
@@ -722,7 +724,8 @@ class Simulation {
     double width, dt;
   };
   [[nodiscard]] StepArrays step_arrays() noexcept {
-    return {list_.pairs().data(), records_.data(), pair_cache_.data(), integ_.positions().data(), box_.data(), motion_.data(), radius_.data(), width_, params_.dt};
+    return {list_.pairs().data(), records_.data(), pair_cache_.data(), integ_.positions().data(),
+            box_.data(), motion_.data(), radius_.data(), width_, params_.dt};
   }
 
   /// Tests listed pair p and, when the two overlap, evaluates the law and calls
