@@ -28,6 +28,8 @@
 #include <gouge/sample/sample.hpp>
 #include <gouge/sim/simulation.hpp>
 
+#include "steady_state.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -54,26 +56,15 @@ gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n, std::uint64_t transi
     gouge::sample::SampleOptions so;
     so.nx = n;
     so.ny = n;
-    gouge::SimulationParameters p;
-    // 100× the paper's rate so that the transient (strain 0.125) takes 20,000 steps. A step's cost
-    // is set by the contact network; the faster rate only rebuilds the Verlet list more often
-    // (about every 400 steps), so the paper's rate runs slightly faster.
-    p.shear_rate = 1.25e-3;
-    // Gear5 at the paper's Δt = 0.005 s is refused by the time-step rule for experiments (its
-    // fastest rotational mode sits at 0.82-0.98 of the stability boundary); the rows keep it so
-    // that the cost of a step compares with earlier builds. The work of a step does not depend
-    // on which integrator moves the particles.
-    p.check_time_step = false;
-    slot = std::make_unique<gouge::Simulation<gouge::DefaultLaw, Integ>>(gouge::sample::generate(so), p);
+    slot = std::make_unique<gouge::Simulation<gouge::DefaultLaw, Integ>>(gouge::sample::generate(so),
+                                                                          gouge::bench::shear_parameters());
     // the state after the transient, from GOUGE_BENCH_STATE's directory when it is there
     const char* dir = std::getenv("GOUGE_BENCH_STATE");
-    const std::string kind = "bench_shear state";
     std::filesystem::path file;
     if (dir != nullptr && *dir != 0) {
-      file = std::filesystem::path(dir) / ("shear_" + std::string(Integ::name) + "_" + std::to_string(n) + "_" +
-                                           std::to_string(transient) + ".bin");
+      file = gouge::bench::state_file(dir, Integ::name, n, transient);
       if (std::filesystem::exists(file)) {
-        gouge::io::BinaryReader r(file, kind, 1);
+        gouge::io::BinaryReader r(file, gouge::bench::state_kind, 1);
         slot->serialize(r);
         r.finish();
         return *slot;
@@ -82,7 +73,7 @@ gouge::Simulation<gouge::DefaultLaw, Integ>& sheared(int n, std::uint64_t transi
     slot->run(transient);
     if (!file.empty()) {
       std::filesystem::create_directories(file.parent_path());
-      gouge::io::BinaryWriter w(kind, 1);
+      gouge::io::BinaryWriter w(gouge::bench::state_kind, 1);
       slot->serialize(w);
       w.commit(file);
     }
@@ -165,21 +156,8 @@ void BM_ShearStep(benchmark::State& state) {
 /// reaches both corners of it and needs more clips).
 void overlap_contacts(benchmark::State& state, const gouge::Simulation<gouge::DefaultLaw, gouge::Gear5>& sim,
                       int copies = 1) {
-  struct Contact {
-    gouge::geometry::Polygon a, b;
-    gouge::geometry::Box box_a, box_b;
-  };
-  std::vector<Contact> contacts;
-  const double width = sim.width();
-  sim.for_each_contact([&](const gouge::ContactView& c) {
-    const double shift = gouge::image_shift(sim.position(c.j).x() - sim.position(c.i).x(), width);
-    Contact k;
-    for (const gouge::Vec2& v : sim.vertices(c.i)) k.a.push_back(v);
-    for (const gouge::Vec2& v : sim.vertices(c.j)) k.b.push_back({v.x() - shift, v.y()});
-    k.box_a = gouge::geometry::bounding_box(k.a.vertices());
-    k.box_b = gouge::geometry::bounding_box(k.b.vertices());
-    contacts.push_back(k);
-  });
+  std::vector<gouge::bench::ContactPolygons> contacts;
+  gouge::bench::for_each_contact_polygons(sim, [&](const gouge::bench::ContactPolygons& c) { contacts.push_back(c); });
   if (contacts.empty()) {
     state.SkipWithError("no contacts");
     return;
@@ -189,7 +167,7 @@ void overlap_contacts(benchmark::State& state, const gouge::Simulation<gouge::De
     for (std::size_t k = 0; k < distinct; ++k) contacts.push_back(contacts[k]);
   std::size_t k = 0;
   for (auto _ : state) {
-    const Contact& c = contacts[k];
+    const gouge::bench::ContactPolygons& c = contacts[k];
     k = k + 1 == contacts.size() ? 0 : k + 1;
     benchmark::DoNotOptimize(gouge::geometry::overlap(c.a.vertices(), c.box_a, c.b.vertices(), c.box_b));
   }
@@ -231,27 +209,21 @@ void BM_OverlapReplay(benchmark::State& state) {
   if (rp.calls.empty()) {
     auto sim = sheared<gouge::Gear5>(n, steady_transient_steps);  // a copy: the cached state stays as it is
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> ids;
-    const double width = sim.width();
     for (int s = 0; s < steps; ++s) {
       sim.step();
-      const auto pairs = sim.pairs();
-      const auto recs = sim.records();
-      for (std::size_t p = 0; p < pairs.size(); ++p) {
-        if (recs[p].active == 0) continue;
-        const std::uint32_t i = pairs[p].i, j = pairs[p].j;
-        const double shift = gouge::image_shift(sim.position(j).x() - sim.position(i).x(), width);
-        Call c;
+      gouge::bench::for_each_contact_polygons(sim, [&](const gouge::bench::ContactPolygons& k) {
+        Call c{};
         c.a = static_cast<std::uint32_t>(rp.vertices.size());
-        for (const Vec2& v : sim.vertices(i)) rp.vertices.push_back(v);
-        c.na = static_cast<std::uint32_t>(rp.vertices.size()) - c.a;
+        c.na = static_cast<std::uint32_t>(k.a.size());
+        for (const Vec2& v : k.a) rp.vertices.push_back(v);
         c.b = static_cast<std::uint32_t>(rp.vertices.size());
-        for (const Vec2& v : sim.vertices(j)) rp.vertices.push_back({v.x() - shift, v.y()});
-        c.nb = static_cast<std::uint32_t>(rp.vertices.size()) - c.b;
-        c.box_a = gouge::geometry::bounding_box(std::span<const Vec2>(rp.vertices).subspan(c.a, c.na));
-        c.box_b = gouge::geometry::bounding_box(std::span<const Vec2>(rp.vertices).subspan(c.b, c.nb));
-        c.pair = ids.try_emplace({i, j}, static_cast<std::uint32_t>(ids.size())).first->second;
+        c.nb = static_cast<std::uint32_t>(k.b.size());
+        for (const Vec2& v : k.b) rp.vertices.push_back(v);
+        c.box_a = k.box_a;
+        c.box_b = k.box_b;
+        c.pair = ids.try_emplace({k.i, k.j}, static_cast<std::uint32_t>(ids.size())).first->second;
         rp.calls.push_back(c);
-      }
+      });
     }
   }
   const std::span<const Vec2> v(rp.vertices);

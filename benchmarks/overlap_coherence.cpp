@@ -19,6 +19,8 @@
 #include <gouge/sample/sample.hpp>
 #include <gouge/sim/simulation.hpp>
 
+#include "steady_state.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -103,17 +105,14 @@ int run(int n, long steps) {
   gouge::sample::SampleOptions so;
   so.nx = n;
   so.ny = n;
-  gouge::SimulationParameters par;
-  par.shear_rate = 1.25e-3;
-  par.check_time_step = false;
-  gouge::Simulation<gouge::DefaultLaw, gouge::Gear5> sim(gouge::sample::generate(so), par);
-  const auto file = std::filesystem::path(dir) / ("shear_gear5_" + std::to_string(n) + "_100000.bin");
+  gouge::Simulation<gouge::DefaultLaw, gouge::Gear5> sim(gouge::sample::generate(so), gouge::bench::shear_parameters());
+  const auto file = gouge::bench::state_file(dir, gouge::Gear5::name, n, 100000);
   if (!std::filesystem::exists(file)) {
     std::fprintf(stderr, "overlap_coherence: no state %s (run bench_shear's BM_ShearSize/%d first)\n", file.c_str(), n);
     return 1;
   }
   {
-    gouge::io::BinaryReader r(file, "bench_shear state", 1);
+    gouge::io::BinaryReader r(file, gouge::bench::state_kind, 1);
     sim.serialize(r);
     r.finish();
   }
@@ -125,20 +124,12 @@ int run(int n, long steps) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, PairState> state;
   long contacts = 0, persistent = 0, same_crossings = 0, same_structure = 0, multiple = 0;
   std::array<long, 17> sizes{};  // the larger vertex count of the pair
-  const double width = sim.width();
   for (long s = 0; s < steps; ++s) {
     sim.step();
-    const auto pairs = sim.pairs();
-    const auto recs = sim.records();
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      if (recs[p].active == 0) continue;
-      const std::uint32_t i = pairs[p].i, j = pairs[p].j;
-      const double shift = gouge::image_shift(sim.position(j).x() - sim.position(i).x(), width);
-      geo::Polygon a, b;
-      for (const Vec2& v : sim.vertices(i)) a.push_back(v);
-      for (const Vec2& v : sim.vertices(j)) b.push_back({v.x() - shift, v.y()});
-      const geo::Box ba = geo::bounding_box(a.vertices()), bb = geo::bounding_box(b.vertices());
-      PairState& ps = state[{i, j}];
+    gouge::bench::for_each_contact_polygons(sim, [&](const gouge::bench::ContactPolygons& contact) {
+      const geo::Polygon &a = contact.a, &b = contact.b;
+      const geo::Box &ba = contact.box_a, &bb = contact.box_b;
+      PairState& ps = state[{contact.i, contact.j}];
       const bool carried = ps.step == s - 1;
       const geo::Overlap plain = geo::overlap(a.vertices(), ba, b.vertices(), bb);
       geo::OverlapRegion region;
@@ -163,7 +154,7 @@ int run(int n, long steps) {
       ps.step = s;
       if (plain.n_crossings > 2) ++multiple;
       ++sizes[static_cast<std::size_t>(std::max(a.size(), b.size()))];
-    }
+    });
   }
   const auto share = [](long x, long of) { return of > 0 ? static_cast<double>(x) / static_cast<double>(of) : 0.0; };
   std::printf("{\"n\": %d, \"steps\": %ld, \"contacts\": %ld, \"persistent\": %.6f, \"same_crossings\": %.6f, "

@@ -304,6 +304,8 @@ TEST_CASE("a period too narrow for the minimum image is refused", "[sim][guard]"
 }
 
 TEST_CASE("NaN and containment stop the step with the particle ids", "[sim][guard]") {
+  const unsigned threads = GENERATE(1U, 3U);  // the serial loop and the threads' (test_thread_pool.cpp)
+  CAPTURE(threads);
   Sample s;
   s.width = 40.0;
   s.height = 4.0;
@@ -314,6 +316,7 @@ TEST_CASE("NaN and containment stop the step with the particle ids", "[sim][guar
   s.kinds = {Kind::bulk, Kind::bulk, Kind::bulk, Kind::bulk};
   {
     gouge::Simulation<> sim(s, {});
+    sim.set_threads(threads);
     try {
       sim.step();
       FAIL("containment not detected");
@@ -321,12 +324,13 @@ TEST_CASE("NaN and containment stop the step with the particle ids", "[sim][guar
       CHECK(e.kind() == gouge::SimulationError::Kind::containment);
       CHECK(e.step() == 1);
       CHECK(e.particles() == std::vector<std::uint32_t>{2, 3});
-      CHECK_THAT(e.what(), Catch::Contains("inside"));
+      CHECK_THAT(e.what(), Catch::Contains("particle 3 lies inside particle 2"));
     }
   }
   s.cells.resize(2);
   s.kinds.resize(2);
   gouge::Simulation<> sim(s, {});
+  sim.set_threads(threads);
   sim.run(3);
   sim.set_velocity(1, {std::nan(""), 0.0}, 0.0);
   try {

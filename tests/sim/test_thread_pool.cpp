@@ -56,20 +56,26 @@ TEST_CASE("a pool runs each block once, block 0 on the caller, round after round
   CHECK_THROWS_AS(ThreadPool(0), std::invalid_argument);
 }
 
-TEST_CASE("block ranges cover the items once, in order, nearly equal", "[sim][threads]") {
-  for (const std::size_t count : {0UL, 1UL, 2UL, 7UL, 1000UL, 1001UL}) {
-    for (const unsigned blocks : {1U, 2U, 3U, 8U}) {
-      std::size_t next = 0, smallest = count, largest = 0;
-      for (unsigned b = 0; b < blocks; ++b) {
-        const auto r = ThreadPool::block_range(count, b, blocks);
-        CHECK(r.first == next);
-        CHECK(r.last >= r.first);
-        smallest = std::min(smallest, r.last - r.first);
-        largest = std::max(largest, r.last - r.first);
-        next = r.last;
-      }
-      CHECK(next == count);
-      CHECK(largest - smallest <= 1);
+TEST_CASE("run_chunks covers the items once, chunk c on block c mod size", "[sim][threads]") {
+  for (const unsigned n : {1U, 2U, 3U}) {
+    ThreadPool pool(n);
+    for (const std::size_t count : {0UL, 1UL, 7UL, 64UL, 1000UL, 1001UL}) {
+      std::vector<int> seen(count, 0);
+      std::vector<unsigned> block_of(count, 99);
+      std::atomic<bool> well_formed{true};
+      pool.run_chunks(count, 64, [&](unsigned b, std::size_t first, std::size_t last) {
+        // each item belongs to one chunk, written by one thread: no two threads touch one element
+        if (!(first % 64 == 0 && last > first && last - first <= 64 && last <= count)) well_formed = false;
+        for (std::size_t k = first; k < last; ++k) {
+          ++seen[k];
+          block_of[k] = b;
+        }
+      });
+      CHECK(well_formed.load());
+      CHECK(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+      bool interleaved = true;
+      for (std::size_t k = 0; k < count; ++k) interleaved = interleaved && block_of[k] == k / 64 % n;
+      CHECK(interleaved);
     }
   }
 }
@@ -118,33 +124,4 @@ TEST_CASE("1, 2 and 3 threads give the serial run bit for bit", "[sim][threads]"
   three.run(25);
   CHECK(state_bytes(serial) == state_bytes(three));
   CHECK_THROWS_AS(serial.set_threads(0), std::invalid_argument);
-}
-
-TEST_CASE("on threads, a containment stops the step as on one", "[sim][threads]") {
-  gouge::sample::Sample s;
-  s.width = 40.0;
-  s.height = 4.0;
-  const auto square = [](double cx, double cy, double a) {
-    gouge::geometry::Polygon p;
-    p.push_back({cx - a / 2, cy - a / 2});
-    p.push_back({cx + a / 2, cy - a / 2});
-    p.push_back({cx + a / 2, cy + a / 2});
-    p.push_back({cx - a / 2, cy + a / 2});
-    return p;
-  };
-  for (int k = 0; k < 8; ++k) s.cells.push_back(square(2.0 + 1.1 * k, 2.0, 1.0));
-  s.cells.push_back(square(20.0, 2.0, 2.0));
-  s.cells.push_back(square(20.0, 2.0, 0.5));
-  s.kinds.assign(s.cells.size(), gouge::sample::Kind::bulk);
-  gouge::Simulation<> sim(s, {});
-  sim.set_threads(3);
-  try {
-    sim.step();
-    FAIL("containment not detected");
-  } catch (const gouge::SimulationError& e) {
-    CHECK(e.kind() == gouge::SimulationError::Kind::containment);
-    CHECK(e.step() == 1);
-    CHECK(e.particles() == std::vector<std::uint32_t>{8, 9});
-    CHECK_THAT(e.what(), Catch::Contains("particle 9 lies inside particle 8"));
-  }
 }

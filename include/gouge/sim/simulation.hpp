@@ -882,7 +882,7 @@ class Simulation {
     }
     std::fill(force_.begin(), force_.end(), 0.0);
     std::fill(wall_force_.begin(), wall_force_.end(), 0.0);
-    evaluate_pairs(0, list_.pairs().size(), image_,
+    evaluate_pairs(0, list_.pairs().size(), images_[0].value,
                    [this](std::size_t, const PairOutcome& o) __attribute__((always_inline)) { accumulate(o); });
     double check = 0;
     for (std::size_t k = 0; k < n_; ++k) check += accelerate(k);
@@ -1128,10 +1128,9 @@ class Simulation {
   std::vector<std::uint8_t> group_;
   std::vector<geometry::Polygon> body_, world_;
   std::vector<geometry::Box> box_;
-  geometry::Polygon image_;  // j's periodic image (serial path)
   unsigned threads_ = 1;
   std::optional<ThreadPool> pool_;         // threads_ > 1
-  std::vector<Padded<geometry::Polygon>> images_;  // one image scratch per thread
+  std::vector<Padded<geometry::Polygon>> images_ = std::vector<Padded<geometry::Polygon>>(1);  // j's periodic image, per thread
   std::vector<Padded<double>> checks_;             // per thread: the finiteness check's partial sums
   std::vector<PairChunk> chunks_;          // the pairs' results, when they run on several threads
   std::vector<Padded<Tally>> tallies_;             // per thread

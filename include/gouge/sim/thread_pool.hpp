@@ -64,15 +64,6 @@ class ThreadPool {
     });
   }
 
-  /// The half-open range of items [first, last) of block b when count items are split into
-  /// `blocks` nearly equal consecutive blocks.
-  struct Range {
-    std::size_t first, last;
-  };
-  [[nodiscard]] static Range block_range(std::size_t count, unsigned b, unsigned blocks) noexcept {
-    return {count * b / blocks, count * (b + 1) / blocks};
-  }
-
  private:
   using Task = void (*)(void*, unsigned);
   void run_erased(Task task, void* fn);
